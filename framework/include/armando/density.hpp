@@ -1,0 +1,31 @@
+// Density schemes: summation forms set rho directly; the continuity form gives drho/dt.
+#pragma once
+
+#include <cstddef>
+
+#include "armando/neighbours.hpp"
+#include "armando/registry.hpp"
+#include "armando/step_context.hpp"
+
+namespace armando {
+
+class DensityScheme {
+ public:
+  using Base = DensityScheme;
+  static constexpr const char* category = "density";
+  virtual ~DensityScheme() = default;
+
+  virtual bool is_summation() const = 0;
+  // Summation: the new density of particle i, self contribution included.
+  virtual double summation(std::size_t i, const NeighbourBlock& b, const StepContext& ctx) const {
+    (void)i, (void)b, (void)ctx;
+    return 0.0;
+  }
+  // Continuity: d rho_i / dt.
+  virtual double rate(std::size_t i, const NeighbourBlock& b, const StepContext& ctx) const {
+    (void)i, (void)b, (void)ctx;
+    return 0.0;
+  }
+};
+
+}  // namespace armando

@@ -1,0 +1,40 @@
+// Time integrators. The simulation is their Driver: it evaluates rates for the current state.
+#pragma once
+
+#include "armando/particles.hpp"
+#include "armando/registry.hpp"
+#include "armando/step_context.hpp"
+
+namespace armando {
+
+class Driver {
+ public:
+  virtual ~Driver() = default;
+  virtual ParticleSet& particles() = 0;
+  virtual Rates& rates() = 0;
+  // Rates for the current state at time t: ghosts, neighbours, density (summation sets
+  // rho), EOS, terms, boundaries, sources.
+  virtual void evaluate(double t, double dt) = 0;
+  // True when density comes from the continuity equation (integrate rho with drhodt).
+  virtual bool density_from_rate() const = 0;
+  // Smoothing-length update for a step of dt (the case's smoothing plugin).
+  virtual void update_smoothing(double dt) = 0;
+};
+
+class Integrator {
+ public:
+  using Base = Integrator;
+  static constexpr const char* category = "integrator";
+  virtual ~Integrator() = default;
+
+  // Extra particle fields that hold the integrator's own state between steps (they are
+  // checkpointed, which is what makes a restart continue bit for bit).
+  virtual void register_fields(ParticleSet& ps) { (void)ps; }
+  // Advance from t to t + dt. `first` is true on the first step of a run (not of a restart).
+  virtual void step(Driver& d, double t, double dt, bool first) = 0;
+};
+
+// Only fluid particles move; wall particles keep x and v, but evolve rho and e.
+inline bool moves(Kind k) { return k == Kind::fluid; }
+
+}  // namespace armando

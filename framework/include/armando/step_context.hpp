@@ -1,0 +1,45 @@
+// What models see while the right-hand side is evaluated, and where rates go.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "armando/kernel.hpp"
+#include "armando/particles.hpp"
+
+namespace armando {
+
+class Eos;
+
+// Time derivatives of the real particles, struct-of-arrays, sized n_real.
+struct Rates {
+  std::array<std::vector<double>, 3> a;     // dv/dt [m/s^2]
+  std::vector<double> dedt;                 // de/dt [W/kg]
+  std::vector<double> drhodt;               // drho/dt [kg/m^3/s] (continuity density)
+  std::array<std::vector<double>, 3> xsph;  // XSPH velocity correction [m/s]
+  void resize(std::size_t n);
+  void zero();
+};
+
+// The rates of one particle, accumulated by pair terms (each particle writes only its own).
+struct ParticleRates {
+  double a[3] = {0.0, 0.0, 0.0};
+  double dedt = 0.0;
+  double drhodt = 0.0;
+  double xsph[3] = {0.0, 0.0, 0.0};
+};
+
+struct StepContext {
+  const ParticleSet& ps;
+  const KernelTable& kernel;
+  const std::vector<const Eos*>& eos;  // by material index
+  int dim = 3;
+  double t = 0.0;   // time of the state being evaluated [s]
+  double dt = 0.0;  // step size [s]
+  long step = 0;
+};
+
+}  // namespace armando

@@ -1,0 +1,43 @@
+// A term of the momentum/energy/density equations (pressure gradient, artificial viscosity,
+// gravity, ...). The case lists which terms run, in order; adding physics = adding a term.
+#pragma once
+
+#include <cstddef>
+
+#include "armando/neighbours.hpp"
+#include "armando/registry.hpp"
+#include "armando/step_context.hpp"
+
+namespace armando {
+
+class Term {
+ public:
+  using Base = Term;
+  static constexpr const char* category = "term";
+  virtual ~Term() = default;
+
+  // Once per evaluation, before any particle is visited (size scratch arrays to ps.size()).
+  virtual void begin(const StepContext& ctx) { (void)ctx; }
+
+  // Optional first pass over every particle (ghosts included), e.g. a strain-rate tensor or
+  // velocity divergence that accumulate() then needs for both i and j. Writes slot i only.
+  virtual bool needs_prepass() const { return false; }
+  virtual void prepass(std::size_t i, const NeighbourBlock& b, const StepContext& ctx) {
+    (void)i, (void)b, (void)ctx;
+  }
+
+  // Pair terms: add particle i's contribution from its whole neighbour block.
+  virtual bool pairwise() const { return true; }
+  virtual void accumulate(std::size_t i, const NeighbourBlock& b, const StepContext& ctx,
+                          ParticleRates& r) const {
+    (void)i, (void)b, (void)ctx, (void)r;
+  }
+
+  // Array terms (gravity, heating): run after the pair loop, over all real particles.
+  virtual void apply(const StepContext& ctx, Rates& rates) const { (void)ctx, (void)rates; }
+
+  // Limit on dt from this term (force condition etc.); +inf when it sets none.
+  virtual double max_dt(const StepContext& ctx, const Rates& rates) const;
+};
+
+}  // namespace armando

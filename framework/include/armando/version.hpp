@@ -1,0 +1,7 @@
+#pragma once
+
+namespace armando {
+inline constexpr const char* version = "0.1.0";
+// Bumped whenever an interface a plugin compiles against changes layout or meaning.
+inline constexpr int abi_version = 1;
+}  // namespace armando

@@ -1,0 +1,43 @@
+// Output writers. The framework owns `every:` and `fields:` of each writer's config.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "armando/particles.hpp"
+#include "armando/registry.hpp"
+
+namespace armando {
+
+struct RunInfo {
+  std::filesystem::path output_dir;
+  std::string case_name;              // stem of the case file
+  std::string case_text;              // the resolved case as YAML, for metadata
+  std::vector<std::string> materials;  // material names by index
+  std::vector<std::string> fields;     // field selection, empty = all
+};
+
+struct Frame {
+  const ParticleSet& ps;  // writers see real particles only: [0, ps.n_real)
+  long step = 0;
+  double time = 0.0;
+};
+
+class Writer {
+ public:
+  using Base = Writer;
+  static constexpr const char* category = "writer";
+  virtual ~Writer() = default;
+
+  virtual void open(const RunInfo& info) { info_ = info; }
+  // Write one snapshot; every file is written to a temporary name and renamed.
+  virtual void write(const Frame& f) = 0;
+  // End of run (final master files).
+  virtual void close() {}
+
+ protected:
+  RunInfo info_;
+};
+
+}  // namespace armando

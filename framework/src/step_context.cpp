@@ -1,0 +1,32 @@
+#include <algorithm>
+#include <limits>
+
+#include "armando/step_context.hpp"
+#include "armando/term.hpp"
+
+namespace armando {
+
+void Rates::resize(std::size_t n) {
+  for (int k = 0; k < 3; ++k) {
+    a[k].resize(n);
+    xsph[k].resize(n);
+  }
+  dedt.resize(n);
+  drhodt.resize(n);
+}
+
+void Rates::zero() {
+  for (int k = 0; k < 3; ++k) {
+    std::fill(a[k].begin(), a[k].end(), 0.0);
+    std::fill(xsph[k].begin(), xsph[k].end(), 0.0);
+  }
+  std::fill(dedt.begin(), dedt.end(), 0.0);
+  std::fill(drhodt.begin(), drhodt.end(), 0.0);
+}
+
+double Term::max_dt(const StepContext& ctx, const Rates& rates) const {
+  (void)ctx, (void)rates;
+  return std::numeric_limits<double>::infinity();
+}
+
+}  // namespace armando

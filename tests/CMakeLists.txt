@@ -1,0 +1,36 @@
+# Each tests/<area>/<name>_test.cpp is one GoogleTest executable, labelled by its folder
+# (unit, integration, validation-quick). Tests find the app, plugins and fixtures through
+# the compile definitions below.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+get_filename_component(ARMANDO_FIXTURES "${CMAKE_SOURCE_DIR}/../shared/fixtures" ABSOLUTE)
+
+function(armando_add_test_dir dir label)
+  file(GLOB test_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp")
+  foreach(src ${test_sources})
+    get_filename_component(stem ${src} NAME_WE)
+    set(target "${label}_${stem}")
+    string(REPLACE "-" "_" target "${target}")
+    add_executable(${target} ${src})
+    target_link_libraries(${target} PRIVATE armando_framework GTest::gtest GTest::gtest_main yaml-cpp)
+    target_include_directories(${target} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/support")
+    target_compile_definitions(${target} PRIVATE
+      ARMANDO_SOURCE_DIR="${CMAKE_SOURCE_DIR}" ARMANDO_BINARY_DIR="${CMAKE_BINARY_DIR}"
+      ARMANDO_APP="$<TARGET_FILE:armando>" ARMANDO_FIXTURES="${ARMANDO_FIXTURES}"
+      ARMANDO_PLUGIN_DIR="${ARMANDO_PLUGIN_BUILD_DIR}")
+    armando_warnings(${target})
+    add_dependencies(${target} armando armando_plugins)
+    gtest_discover_tests(${target} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  endforeach()
+endfunction()
+
+armando_add_test_dir(unit unit)
+armando_add_test_dir(integration integration)
+armando_add_test_dir(validation validation-quick)
+
+# Extra test definitions that are not single GoogleTest files (scripts, out-of-tree builds).
+file(GLOB extra_cmake CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*/tests.cmake")
+list(SORT extra_cmake)
+foreach(f ${extra_cmake})
+  include(${f})
+endforeach()
