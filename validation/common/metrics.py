@@ -1,0 +1,42 @@
+"""The JSON layout every compare script writes, read back by validation/report.py.
+
+{
+  "case": "sod", "script": "...", "input": "path.csv",
+  "parameters": {...},                        # what the comparison assumed
+  "metrics": {"mean_abs_rho_error": 0.01, ...},
+  "checks": [{"metric": "mean_abs_rho_error", "value": 0.01, "tolerance": 0.012,
+              "pass": true}],                 # value <= tolerance
+  "plots": ["sod.png"],                       # paths relative to the JSON file
+  "pass": true                                # all checks pass
+}
+"""
+import json
+import math
+import os
+
+
+def check(metric, value, tolerance):
+    ok = bool(value <= tolerance) if math.isfinite(value) else False
+    return {"metric": metric, "value": float(value), "tolerance": float(tolerance), "pass": ok}
+
+
+def write(path, case, script, input_path, parameters, metrics, checks, plots):
+    doc = {
+        "case": case,
+        "script": script,
+        "input": os.path.abspath(input_path),
+        "parameters": parameters,
+        "metrics": {k: (float(v) if v is not None else None) for k, v in metrics.items()},
+        "checks": checks,
+        "plots": [os.path.relpath(os.path.abspath(p), os.path.dirname(os.path.abspath(path)))
+                  for p in plots],
+        "pass": all(c["pass"] for c in checks),
+    }
+    d = os.path.dirname(os.path.abspath(path))
+    os.makedirs(d, exist_ok=True)
+    tmp = path + ".tmp"
+    with open(tmp, "w") as fh:
+        json.dump(doc, fh, indent=2, allow_nan=True)
+        fh.write("\n")
+    os.replace(tmp, path)
+    return doc
