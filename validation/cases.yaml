@@ -1,0 +1,28 @@
+# Validation cases for validation/report.py.  Paths are relative to the repository root.
+# In run and args these are replaced: {armando} the executable (--armando), {config} the
+# case file, {out} the case's run folder (REPORT/runs/<name>), {csv} the snapshot found
+# with the glob `snapshot` inside {out} (last match in sorted order), {json} and {plot}
+# the comparison outputs (REPORT/<name>/metrics.json, REPORT/<name>/<name>.png).
+cases:
+  - name: sod
+    description: >
+      Liu & Liu (2003) shock tube: 400 particles on [-0.6, 0.6], rho 1 / 0.25, p 1 / 0.1795,
+      gamma 1.4, dt 0.005, 40 steps (t = 0.2); exact Riemann solution (Toro ch. 4).
+    config: configs/validation/sod.yaml
+    run: ["{armando}", "run", "{config}", "--output", "{out}"]
+    snapshot: "sod_000040.csv"
+    compare: validation/sod/compare_sod.py
+    args: ["{csv}", "--t", "0.2", "--max-mean-rho-error", "1.2e-2",
+           "--json", "{json}", "--plot", "{plot}", "--case", "sod"]
+
+  - name: sedov2d
+    description: >
+      Cylindrical Sedov-Taylor blast: E = 1 per unit depth in a uniform gas rho0 = 1,
+      gamma 1.4, t = 0.1 (R = 0.3175); shock radius within 5 %.
+    config: configs/validation/sedov2d.yaml
+    run: ["{armando}", "run", "{config}", "--output", "{out}"]
+    snapshot: "sedov2d_*.csv"
+    compare: validation/sedov/compare_sedov.py
+    args: ["{csv}", "--t", "0.1", "--E", "1.0", "--rho0", "1.0", "--gamma", "1.4", "--dim", "2",
+           "--max-shock-radius-error", "0.05",
+           "--json", "{json}", "--plot", "{plot}", "--case", "sedov2d"]
