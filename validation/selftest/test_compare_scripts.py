@@ -1,0 +1,219 @@
+#!/usr/bin/python3
+"""Self-test of the comparison scripts and the report generator without the solver:
+fake snapshots are made from the exact solutions (plus small noise) and from
+deliberately wrong ones, and the exit codes are checked."""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+import numpy as np
+
+VAL = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, VAL)
+sys.path.insert(0, os.path.join(VAL, "riemann"))
+sys.path.insert(0, os.path.join(VAL, "sedov"))
+import exact_riemann  # noqa: E402
+from common.snapshot import write_csv  # noqa: E402
+from sedov_exact import SedovSolution  # noqa: E402
+
+PY = sys.executable
+LIU = ((1.0, 0.0, 1.0), (0.25, 0.0, 0.1795))
+
+
+def book_positions():
+    """Liu & Liu initial layout: 320 particles dx 0.001875 left, 80 dx 0.0075 right."""
+    left = -0.6 + 0.001875 * np.arange(320)
+    right = 0.0075 * (np.arange(80) + 1)
+    return np.concatenate([left, right])
+
+
+def fake_sod(path, shift=0.0, noise=0.0, seed=0):
+    # equal-spaced particles (the layout is irrelevant for the comparison)
+    x = np.linspace(-0.6, 0.6, 400)
+    rho, u, p, e = exact_riemann.solve(LIU[0], LIU[1], 1.4, shift, 0.2, x)
+    rng = np.random.default_rng(seed)
+    rho = rho * (1.0 + noise * rng.standard_normal(len(x)))
+    write_csv(path, {"x": x, "vx": u, "rho": rho, "p": p, "e": e, "c": np.sqrt(1.4 * p / rho),
+                     "m": np.full(len(x), 0.001875), "h": np.full(len(x), 0.015),
+                     "material": np.ones(len(x))})
+
+
+def fake_sedov(path, E=1.0, t=0.1, noise=0.0, dx=0.0075, seed=0):
+    s = SedovSolution(2, 1.4)
+    g = np.arange(-0.5 + dx / 2, 0.5, dx)
+    X, Y = np.meshgrid(g, g)
+    x, y = X.ravel(), Y.ravel()
+    r = np.hypot(x, y)
+    rho, u, p, e = s.profiles(r, t, E, 1.0, p0=1e-5)
+    rng = np.random.default_rng(seed)
+    rho = rho * (1.0 + noise * rng.standard_normal(len(x)))
+    rs = np.maximum(r, 1e-12)
+    write_csv(path, {"x": x, "y": y, "vx": u * x / rs, "vy": u * y / rs, "rho": rho, "p": p, "e": e,
+                     "c": np.zeros(len(x)), "m": np.full(len(x), dx * dx), "h": np.full(len(x), 1.3 * dx),
+                     "material": np.ones(len(x))})
+
+
+def load_json(path):
+    with open(path) as fh:
+        return json.load(fh)
+
+
+def dump_json(doc, path):
+    with open(path, "w") as fh:
+        json.dump(doc, fh)
+
+
+def run(*args):
+    return subprocess.run([PY] + [str(a) for a in args], capture_output=True, text=True)
+
+
+class CompareSod(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.d = self.tmp.name
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def test_exact_with_noise_passes(self):
+        csv = os.path.join(self.d, "sod_000040.csv")
+        fake_sod(csv, noise=0.005)
+        js = os.path.join(self.d, "m.json")
+        png = os.path.join(self.d, "sod.png")
+        pr = run(os.path.join(VAL, "sod", "compare_sod.py"), csv, "--t", "0.2", "--json", js, "--plot", png)
+        self.assertEqual(pr.returncode, 0, pr.stdout + pr.stderr)
+        doc = load_json(js)
+        self.assertTrue(doc["pass"])
+        self.assertLess(doc["metrics"]["mean_abs_rho_error"], 5e-3)
+        self.assertLess(doc["metrics"]["mean_abs_u_error"], 1e-6)
+        self.assertTrue(os.path.getsize(png) > 1000)
+        self.assertEqual(doc["plots"], ["sod.png"])
+
+    def test_shifted_solution_fails(self):
+        csv = os.path.join(self.d, "shifted.csv")
+        fake_sod(csv, shift=0.05)
+        pr = run(os.path.join(VAL, "sod", "compare_sod.py"), csv, "--t", "0.2")
+        self.assertEqual(pr.returncode, 1, pr.stdout + pr.stderr)
+        self.assertIn("FAIL", pr.stdout)
+
+    def test_threshold_option(self):
+        csv = os.path.join(self.d, "noisy.csv")
+        fake_sod(csv, noise=0.02)
+        ok = run(os.path.join(VAL, "sod", "compare_sod.py"), csv, "--max-mean-rho-error", "0.05")
+        bad = run(os.path.join(VAL, "sod", "compare_sod.py"), csv, "--max-mean-rho-error", "1e-4")
+        self.assertEqual((ok.returncode, bad.returncode), (0, 1))
+
+    def test_bad_input(self):
+        pr = run(os.path.join(VAL, "sod", "compare_sod.py"), os.path.join(self.d, "missing.csv"))
+        self.assertEqual(pr.returncode, 2)
+        bad = os.path.join(self.d, "bad.csv")
+        with open(bad, "w") as fh:
+            fh.write("x,vx\n0,0\n")
+        pr = run(os.path.join(VAL, "sod", "compare_sod.py"), bad)
+        self.assertEqual(pr.returncode, 2)
+        self.assertIn("rho", pr.stderr)
+
+    def test_book_layout_exact(self):
+        # exact values at the book's particle positions give (numerically) zero error
+        x = book_positions()
+        rho, u, p, e = exact_riemann.solve(LIU[0], LIU[1], 1.4, 0.0, 0.2, x)
+        csv = os.path.join(self.d, "book.csv")
+        write_csv(csv, {"x": x, "vx": u, "rho": rho, "p": p, "e": e})
+        js = os.path.join(self.d, "book.json")
+        pr = run(os.path.join(VAL, "sod", "compare_sod.py"), csv, "--json", js)
+        self.assertEqual(pr.returncode, 0, pr.stdout + pr.stderr)
+        self.assertLess(load_json(js)["metrics"]["max_abs_rho_error"], 1e-8)
+
+
+class CompareSedov(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.d = self.tmp.name
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def test_exact_passes_wrong_energy_fails(self):
+        csv = os.path.join(self.d, "sedov.csv")
+        fake_sedov(csv, noise=0.01)
+        js = os.path.join(self.d, "s.json")
+        script = os.path.join(VAL, "sedov", "compare_sedov.py")
+        common = ["--t", "0.1", "--rho0", "1", "--gamma", "1.4", "--dim", "2", "--nbins", "60"]
+        pr = run(script, csv, "--E", "1.0", "--json", js, *common)
+        self.assertEqual(pr.returncode, 0, pr.stdout + pr.stderr)
+        m = load_json(js)["metrics"]
+        self.assertLess(m["shock_radius_rel_error"], 0.03)
+        self.assertLess(m["mean_density_profile_error"], 0.01)
+        # analysing with E / 2 predicts R smaller by 2^(1/4): ~16 % off
+        pr = run(script, csv, "--E", "0.5", *common)
+        self.assertEqual(pr.returncode, 1, pr.stdout + pr.stderr)
+        # the half-maximum estimator is sharper on unsmoothed data
+        pr = run(script, csv, "--E", "1.0", "--json", js, "--shock-estimator", "halfmax", *common)
+        self.assertEqual(pr.returncode, 0)
+        self.assertLess(load_json(js)["metrics"]["shock_radius_rel_error"], 0.01)
+
+    def test_centre_option(self):
+        csv = os.path.join(self.d, "sedov.csv")
+        fake_sedov(csv)
+        script = os.path.join(VAL, "sedov", "compare_sedov.py")
+        common = ["--t", "0.1", "--E", "1", "--rho0", "1", "--dim", "2", "--nbins", "60"]
+        self.assertEqual(run(script, csv, "--centre", "0", "0", *common).returncode, 0)
+        self.assertEqual(run(script, csv, "--centre", "0.05", "0", *common).returncode, 1)
+
+
+MOCK_ARMANDO = r'''#!%s
+# Stand-in for `armando run CASE --output DIR`: writes the exact Sod solution.
+import json, os, sys
+sys.path.insert(0, %r)
+from selftest.test_compare_scripts import fake_sod, load_json
+cfg = load_json(sys.argv[2])
+out = sys.argv[sys.argv.index("--output") + 1]
+os.makedirs(out, exist_ok=True)
+fake_sod(os.path.join(out, "sod_000040.csv"), shift=cfg.get("shift", 0.0), noise=0.003)
+print("mock armando: wrote", out)
+'''
+
+
+class Report(unittest.TestCase):
+    def test_report_runs_and_marks_missing(self):
+        with tempfile.TemporaryDirectory() as d:
+            mock = os.path.join(d, "armando")
+            with open(mock, "w") as fh:
+                fh.write(MOCK_ARMANDO % (PY, VAL))
+            os.chmod(mock, 0o755)
+            good, bad = os.path.join(d, "good.json"), os.path.join(d, "bad.json")
+            dump_json({"shift": 0.0}, good)
+            dump_json({"shift": 0.05}, bad)
+            sod_args = ["{csv}", "--t", "0.2", "--json", "{json}", "--plot", "{plot}"]
+            cases = {"cases": [
+                {"name": "sod", "config": good, "run": ["{armando}", "run", "{config}", "--output", "{out}"],
+                 "snapshot": "sod_*.csv", "compare": "validation/sod/compare_sod.py", "args": sod_args},
+                {"name": "sod_shifted", "config": bad,
+                 "run": ["{armando}", "run", "{config}", "--output", "{out}"],
+                 "snapshot": "sod_*.csv", "compare": "validation/sod/compare_sod.py", "args": sod_args},
+                {"name": "missing", "config": os.path.join(d, "nope.yaml"), "run": ["{armando}"],
+                 "snapshot": "*.csv", "compare": "validation/sod/compare_sod.py", "args": sod_args},
+            ]}
+            cl = os.path.join(d, "cases.json")
+            dump_json(cases, cl)
+            out = os.path.join(d, "report")
+            pr = run(os.path.join(VAL, "report.py"), "--cases", cl, "--out", out, "--armando", mock)
+            self.assertEqual(pr.returncode, 1, pr.stdout + pr.stderr)  # sod_shifted fails
+            summary = load_json(os.path.join(out, "summary.json"))
+            status = {c["name"]: c["status"] for c in summary["cases"]}
+            self.assertEqual(status, {"sod": "pass", "sod_shifted": "fail", "missing": "not run"})
+            with open(os.path.join(out, "index.html")) as fh:
+                page = fh.read()
+            self.assertIn("not run", page)
+            self.assertIn("data:image/png;base64", page)
+            self.assertTrue(os.path.exists(os.path.join(out, "index.md")))
+            # second pass: compare existing outputs only, one case
+            pr = run(os.path.join(VAL, "report.py"), "--cases", cl, "--out", out, "--case", "sod")
+            self.assertEqual(pr.returncode, 0, pr.stdout + pr.stderr)
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=2)
