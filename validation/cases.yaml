@@ -10,7 +10,7 @@ cases:
       gamma 1.4, dt 0.005, 40 steps (t = 0.2); exact Riemann solution (Toro ch. 4).
     config: configs/validation/sod.yaml
     run: ["{armando}", "run", "{config}", "--output", "{out}"]
-    snapshot: "sod_000040.csv"
+    snapshot: "*_000040.csv"        # step 40 = t 0.2, whatever the case is called
     compare: validation/sod/compare_sod.py
     args: ["{csv}", "--t", "0.2", "--max-mean-rho-error", "1.2e-2",
            "--json", "{json}", "--plot", "{plot}", "--case", "sod"]
@@ -21,7 +21,7 @@ cases:
       gamma 1.4, t = 0.1 (R = 0.3175); shock radius within 5 %.
     config: configs/validation/sedov2d.yaml
     run: ["{armando}", "run", "{config}", "--output", "{out}"]
-    snapshot: "sedov2d_*.csv"
+    snapshot: "*.csv"               # the last snapshot (t = 0.1)
     compare: validation/sedov/compare_sedov.py
     args: ["{csv}", "--t", "0.1", "--E", "1.0", "--rho0", "1.0", "--gamma", "1.4", "--dim", "2",
            "--max-shock-radius-error", "0.05",
