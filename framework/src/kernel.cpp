@@ -17,15 +17,20 @@ KernelTable::KernelTable(const Kernel& k, int samples) : dim_(k.dim()), kappa_(k
   if (samples < 16) throw std::invalid_argument("KernelTable needs at least 16 samples");
   const double dq = kappa_ / samples;
   inv_dq_ = 1.0 / dq;
-  // Two extra samples so that q just below kappa interpolates inside the table.
-  w_.resize(static_cast<std::size_t>(samples) + 2);
-  gq_.resize(w_.size());
-  for (std::size_t i = 0; i < w_.size(); ++i) {
-    const double q = static_cast<double>(i) * dq;
-    w_[i] = q < kappa_ ? k.w(q) : 0.0;
-    // dw/q at q = 0 is the limit dw'(0); take it from a tiny q (finite for smooth kernels).
+  const auto n = static_cast<std::size_t>(samples);
+  // Samples 0..n-1 at q = i dq; sample n holds the left limit at q -> kappa (zero for the
+  // splines, the cut value for a truncated kernel), so the last interval interpolates towards
+  // the kernel's own value instead of towards zero. Sample n+1 (zero) is only read with
+  // weight zero, when q rounds onto the last node.
+  w_.assign(n + 2, 0.0);
+  gq_.assign(n + 2, 0.0);
+  for (std::size_t i = 0; i <= n; ++i) {
+    double q = static_cast<double>(i) * dq;
+    if (i == n) q = std::nextafter(kappa_, 0.0);
+    w_[i] = k.w(q);
+    // dw/q at q = 0 is the limit w''(0); take it from a tiny q (finite for smooth kernels).
     const double qs = i == 0 ? 1e-6 * dq : q;
-    gq_[i] = q < kappa_ ? k.dw(qs) / qs : 0.0;
+    gq_[i] = k.dw(qs) / qs;
   }
 }
 

@@ -1,0 +1,3 @@
+# Equations of state: one model per file.
+file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+armando_add_plugin(armando_eos SOURCES ${sources})

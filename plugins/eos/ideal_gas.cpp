@@ -1,0 +1,48 @@
+// Ideal gas: p = (gamma - 1) rho e - pressure_shift.
+//
+// Sound speed from the thermodynamic derivative of this p, shift included:
+//   c^2 = (gamma-1) e + p (gamma-1)/rho = gamma (gamma-1) e - (gamma-1) shift / rho.
+// The shift enters because the energy equation does work with this same p (de = p/rho^2 drho
+// along the model's isentrope); with no shift it is the physical gamma (gamma-1) e (not the
+// (gamma-1) e of the book code). c^2 < 0 (e < 0 or a large shift) gives c = 0.
+#include "pointwise_eos.hpp"
+
+namespace armando {
+namespace {
+
+class IdealGasEos final : public eos_support::PointwiseEos<IdealGasEos> {
+ public:
+  static constexpr const char* config_name = "ideal_gas";
+
+  static std::vector<ParamSpec> parameters() {
+    ParamSpec gamma = ParamSpec::real("gamma", "", "ratio of specific heats cp/cv (> 1)").def(1.4);
+    gamma.min = 1.0;
+    gamma.min_exclusive = true;
+    return {std::move(gamma),
+            ParamSpec::real("rho0", "kg/m^3", "reference density (used for particle setup)")
+                .def(1.0)
+                .positive(),
+            ParamSpec::real("pressure_shift", "Pa", "subtracted from (gamma-1) rho e").def(0.0),
+            eos_support::min_pressure_spec(), eos_support::viscosity_spec()};
+  }
+
+  IdealGasEos(const Params& p, const ModelContext&)
+      : PointwiseEos(p), gm1_(p.real("gamma") - 1.0), shift_(p.real("pressure_shift")) {}
+
+  bool raw_state(double rho, double e, double& p, double& c2) const {
+    p = gm1_ * rho * e - shift_;
+    c2 = eos_support::sound_speed_squared(gm1_ * e, gm1_ * rho, p, rho);
+    return true;
+  }
+  [[noreturn]] void reject(double, double) const { throw RunError("ideal_gas: invalid state"); }
+
+ private:
+  double gm1_;    // gamma - 1
+  double shift_;  // [Pa]
+};
+
+}  // namespace
+}  // namespace armando
+
+ARMANDO_REGISTER(armando::IdealGasEos, "ideal_gas",
+                 "ideal gas p = (gamma-1) rho e - pressure_shift")

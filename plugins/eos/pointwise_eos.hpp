@@ -1,0 +1,91 @@
+// Shared by the equations of state of this library: the parameters every material has
+// (reference density, tensile limit, viscosity) and the loop over a material's particles.
+//
+// A model derives from PointwiseEos<Model> and provides
+//   bool raw_state(double rho, double e, double& p, double& c2) const;
+// giving the model's own pressure and the squared sound speed from the thermodynamic
+// derivative, both before the tensile clamp; false means the state lies outside the model's
+// range, and then the model's `[[noreturn]] void reject(double rho, double e) const` throws.
+// A density that is not positive (or NaN) is rejected here for every model, naming
+// Model::config_name.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "armando/eos.hpp"
+#include "armando/error.hpp"
+#include "armando/params.hpp"
+
+namespace armando::eos_support {
+
+// No tensile limit unless the case sets one. A finite sentinel rather than -inf, so that the
+// value prints and round-trips through YAML and the command line.
+inline constexpr double no_min_pressure = -1e300;
+
+inline ParamSpec min_pressure_spec() {
+  return ParamSpec::real("min_pressure", "Pa",
+                         "tensile limit: p = max(p, min_pressure); -1e300 means none")
+      .def(no_min_pressure);
+}
+inline ParamSpec viscosity_spec() {
+  return ParamSpec::real("viscosity", "Pa s", "dynamic viscosity").def(0.0).at_least(0.0);
+}
+inline ParamSpec rho0_spec() {
+  return ParamSpec::real("rho0", "kg/m^3", "reference density").positive();
+}
+
+// c^2 = (dp/drho)_e + p/rho^2 (dp/de)_rho: the isentropic derivative, since de = p/rho^2 drho
+// along an isentrope.
+inline double sound_speed_squared(double dp_drho, double dp_de, double p, double rho) {
+  return dp_drho + p / (rho * rho) * dp_de;
+}
+
+template <class Model>
+class PointwiseEos : public Eos {
+ public:
+  PointwiseEos(const Params& p, const std::string& rho0_name = "rho0")
+      : rho0_(p.real(rho0_name)),
+        min_pressure_(p.real("min_pressure")),
+        viscosity_(p.real("viscosity")) {}
+
+  // The sound speed comes from the unclamped model: a particle held at the tensile limit
+  // still carries sound at the material's speed (and artificial viscosity needs it).
+  void compute(std::span<const Index> idx, const double* rho, const double* e, double* p,
+               double* c) const final {
+    const Model& m = static_cast<const Model&>(*this);
+    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(idx.size());
+    long outside = 0;
+#pragma omp parallel for schedule(static) reduction(+ : outside) if (n > 4096)
+    for (std::ptrdiff_t k = 0; k < n; ++k) {
+      const Index i = idx[static_cast<std::size_t>(k)];
+      double pr = 0.0, c2 = 0.0;
+      if (!(rho[i] > 0.0) || !m.raw_state(rho[i], e[i], pr, c2)) ++outside;
+      p[i] = pr < min_pressure_ ? min_pressure_ : pr;
+      c[i] = c2 > 0.0 ? std::sqrt(c2) : 0.0;
+    }
+    if (outside == 0) return;
+    // Rare path: find the first offending particle, serially, and report it.
+    for (const Index i : idx) {
+      if (!(rho[i] > 0.0))
+        throw RunError(std::string("eos '") + Model::config_name + "': density " +
+                       std::to_string(rho[i]) + " kg/m^3 is not positive");
+      double pr = 0.0, c2 = 0.0;
+      if (!m.raw_state(rho[i], e[i], pr, c2)) m.reject(rho[i], e[i]);
+    }
+  }
+
+  double reference_density() const final { return rho0_; }
+  double min_pressure() const final { return min_pressure_; }
+  double viscosity() const final { return viscosity_; }
+
+ protected:
+  double rho0_;
+  double min_pressure_;
+  double viscosity_;
+};
+
+}  // namespace armando::eos_support

@@ -1,0 +1,50 @@
+// Cubic B-spline kernel of Monaghan & Lattanzio (1985), support q < 2.
+#include <numbers>
+
+#include "armando/kernel.hpp"
+#include "kernel_dimension.hpp"
+
+namespace armando {
+namespace {
+
+class CubicSplineKernel final : public Kernel {
+ public:
+  static std::vector<ParamSpec> parameters() { return {}; }
+
+  CubicSplineKernel(const Params&, const ModelContext& ctx)
+      : Kernel(kernels::checked_dimension(ctx, "cubic_spline")), alpha_(norm(dim())) {}
+
+  double support() const override { return 2.0; }
+
+  double w(double q) const override {
+    if (q < 1.0) return alpha_ * (2.0 / 3.0 - q * q + 0.5 * q * q * q);
+    if (q < 2.0) {
+      const double t = 2.0 - q;
+      return alpha_ * t * t * t / 6.0;
+    }
+    return 0.0;
+  }
+
+  double dw(double q) const override {
+    if (q < 1.0) return alpha_ * (-2.0 * q + 1.5 * q * q);
+    if (q < 2.0) {
+      const double t = 2.0 - q;
+      return -alpha_ * 0.5 * t * t;
+    }
+    return 0.0;
+  }
+
+ private:
+  // Factors that make the integral of w over R^dim equal one.
+  static double norm(int dim) {
+    constexpr double pi = std::numbers::pi;
+    return dim == 1 ? 1.0 : dim == 2 ? 15.0 / (7.0 * pi) : 3.0 / (2.0 * pi);
+  }
+  double alpha_;
+};
+
+}  // namespace
+}  // namespace armando
+
+ARMANDO_REGISTER(armando::CubicSplineKernel, "cubic_spline",
+                 "cubic B-spline (Monaghan & Lattanzio 1985), support 2h")

@@ -1,0 +1,50 @@
+// Quintic spline kernel of Morris (1996), support q < 3.
+#include <numbers>
+
+#include "armando/kernel.hpp"
+#include "kernel_dimension.hpp"
+
+namespace armando {
+namespace {
+
+double pow4(double x) { return (x * x) * (x * x); }
+double pow5(double x) { return pow4(x) * x; }
+
+class QuinticKernel final : public Kernel {
+ public:
+  static std::vector<ParamSpec> parameters() { return {}; }
+
+  QuinticKernel(const Params&, const ModelContext& ctx)
+      : Kernel(kernels::checked_dimension(ctx, "quintic")), alpha_(norm(dim())) {}
+
+  double support() const override { return 3.0; }
+
+  // Sum of the truncated powers (3-q)^5 - 6 (2-q)^5 + 15 (1-q)^5, each present while positive.
+  double w(double q) const override {
+    if (q >= 3.0) return 0.0;
+    double s = pow5(3.0 - q);
+    if (q < 2.0) s -= 6.0 * pow5(2.0 - q);
+    if (q < 1.0) s += 15.0 * pow5(1.0 - q);
+    return alpha_ * s;
+  }
+
+  double dw(double q) const override {
+    if (q >= 3.0) return 0.0;
+    double s = -5.0 * pow4(3.0 - q);
+    if (q < 2.0) s += 30.0 * pow4(2.0 - q);
+    if (q < 1.0) s -= 75.0 * pow4(1.0 - q);
+    return alpha_ * s;
+  }
+
+ private:
+  static double norm(int dim) {
+    constexpr double pi = std::numbers::pi;
+    return dim == 1 ? 1.0 / 120.0 : dim == 2 ? 7.0 / (478.0 * pi) : 3.0 / (359.0 * pi);
+  }
+  double alpha_;
+};
+
+}  // namespace
+}  // namespace armando
+
+ARMANDO_REGISTER(armando::QuinticKernel, "quintic", "quintic spline (Morris 1996), support 3h")
