@@ -1,0 +1,124 @@
+// HDF5 snapshots with an XDMF description (<case>.xdmf) that ParaView opens as a time
+// series. per_snapshot: true (default) writes one file per snapshot (<case>_<step:06d>.h5),
+// each complete on disk the moment it appears, and rewrites the XDMF after each one.
+// per_snapshot: false gathers the run in one <case>.h5 that appears at the end of the run
+// (until then it lives under its temporary name), with the XDMF beside it.
+#include <cstdio>
+#include <memory>
+#include <optional>
+
+#include "armando/io/atomic_file.hpp"
+#include "armando/io/fields.hpp"
+#include "armando/io/h5_snapshot.hpp"
+#include "armando/writer.hpp"
+
+namespace armando {
+namespace {
+
+struct XdmfEntry {
+  std::string file;  // HDF5 file name, relative to the XDMF's folder
+  SnapshotRecord rec;
+};
+
+std::string data_item(const XdmfEntry& e, const std::string& path, const std::string& dims,
+                      const std::string& type, int precision) {
+  return "<DataItem Dimensions=\"" + dims + "\" NumberType=\"" + type + "\" Precision=\"" +
+         std::to_string(precision) + "\" Format=\"HDF\">" + e.file + ":" + path + "</DataItem>";
+}
+
+std::string xdmf_text(const std::vector<XdmfEntry>& entries) {
+  std::string s =
+      "<?xml version=\"1.0\"?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
+      "  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  char t[40];
+  for (const auto& e : entries) {
+    const std::string n = std::to_string(e.rec.count);
+    std::snprintf(t, sizeof t, "%.17g", e.rec.time);
+    s += "   <Grid Name=\"step_" + std::to_string(e.rec.step) + "\" GridType=\"Uniform\">\n";
+    s += "    <Time Value=\"" + std::string(t) + "\"/>\n";
+    s += "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" + n +
+         "\" NodesPerElement=\"1\">\n     " + data_item(e, e.rec.connectivity, n, "Int", 4) +
+         "\n    </Topology>\n";
+    for (const auto& d : e.rec.datasets) {
+      if (d.field.name != "position") continue;
+      s += "    <Geometry GeometryType=\"XYZ\">\n     " +
+           data_item(e, d.path, n + " 3", d.number_type, d.precision) + "\n    </Geometry>\n";
+    }
+    for (const auto& d : e.rec.datasets) {
+      if (d.field.name == "position") continue;
+      const int k = d.field.components;
+      const std::string type = k == 1 ? "Scalar" : k == 3 ? "Vector" : "Matrix";
+      const std::string dims = k == 1 ? n : n + " " + std::to_string(k);
+      s += "    <Attribute Name=\"" + d.field.name + "\" AttributeType=\"" + type +
+           "\" Center=\"Node\">\n     " + data_item(e, d.path, dims, d.number_type, d.precision) +
+           "\n    </Attribute>\n";
+    }
+    s += "   </Grid>\n";
+  }
+  s += "  </Grid>\n </Domain>\n</Xdmf>\n";
+  return s;
+}
+
+class Hdf5Writer final : public Writer {
+ public:
+  static std::vector<ParamSpec> parameters() {
+    return {ParamSpec::boolean("per_snapshot",
+                               "one .h5 file per snapshot (true: each is complete as soon as it "
+                               "appears) or one per run (false: it appears at the end)")
+                .def(true)};
+  }
+  Hdf5Writer(const Params& p, const ModelContext&) : per_snapshot_(p.boolean("per_snapshot")) {}
+
+  ~Hdf5Writer() override {
+    // A run that ends by an exception still keeps what the run file holds.
+    try {
+      close();
+    } catch (...) {
+    }
+  }
+
+  void write(const Frame& f) override {
+    std::vector<OutputField> fields = select_fields(f.ps, info_.fields, "writer 'hdf5'");
+    // The XDMF geometry needs positions, whatever the selection.
+    if (fields.empty() || fields.front().name != "position")
+      fields.insert(fields.begin(), output_fields(f.ps).front());
+    if (per_snapshot_) {
+      char name[64];
+      std::snprintf(name, sizeof name, "_%06ld.h5", f.step);
+      const std::string file = stem() + name;
+      SnapshotFile h5(info_.output_dir / file, info_);
+      entries_.push_back({file, h5.add(f, fields)});
+      h5.commit();
+      write_xdmf();
+    } else {
+      if (!run_file_)
+        run_file_ = std::make_unique<SnapshotFile>(info_.output_dir / (stem() + ".h5"), info_);
+      entries_.push_back({stem() + ".h5", run_file_->add(f, fields)});
+      run_file_->flush();
+    }
+  }
+
+  void close() override {
+    if (!run_file_) return;
+    auto file = std::move(run_file_);
+    file->commit();
+    write_xdmf();
+  }
+
+ private:
+  std::string stem() const { return info_.case_name.empty() ? "particles" : info_.case_name; }
+  void write_xdmf() const {
+    write_file_atomic(info_.output_dir / (stem() + ".xdmf"), xdmf_text(entries_));
+  }
+
+  bool per_snapshot_;
+  std::unique_ptr<SnapshotFile> run_file_;
+  std::vector<XdmfEntry> entries_;
+};
+
+}  // namespace
+}  // namespace armando
+
+ARMANDO_REGISTER(armando::Hdf5Writer, "hdf5",
+                 "HDF5 snapshots (every field in float64/int, the run's metadata) with an XDMF "
+                 "file that ParaView opens as a time series")
