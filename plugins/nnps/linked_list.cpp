@@ -1,0 +1,113 @@
+// nnps/linked_list: a cell grid rebuilt by counting sort; candidates of a particle are the
+// particles of the cells within its search reach, copied row by row.
+//
+// Reach of particle i: kappa (h_i + h_max)/2 + skin, with h_max the largest h (ghosts
+// included) at the last build, so variable h is exact. Cells have edge
+// (kappa h_max + skin) / cells_per_support: finer cells cut the candidates per neighbour
+// (27/(4pi/3) = 6.4 in 3D for one cell per support) at the cost of more ranges per query.
+//
+// Refresh: needs_rebuild() is true every `refresh` steps, whenever the particle count
+// changed (ghosts made anew with another count), and early whenever the skin no longer
+// covers the motion since the build (see skin_guard.hpp) -- so the candidates are always a
+// superset of the true neighbours, whatever the integrator does between rebuilds. Ghosts
+// with the same count are kept if they moved less than the skin allows.
+#include <algorithm>
+#include <vector>
+
+#include "armando/neighbours.hpp"
+#include "cell_grid.hpp"
+#include "skin_guard.hpp"
+
+namespace armando {
+namespace {
+
+class LinkedList final : public NeighbourSearch {
+ public:
+  static std::vector<ParamSpec> parameters() {
+    return {
+        ParamSpec::integer("refresh", "rebuild the grid at least every this many steps")
+            .def(1L)
+            .at_least(1),
+        ParamSpec::real("skin", "",
+                        "extra search distance as a fraction of the largest h; particles may "
+                        "move half of it between rebuilds (default 0.1, or 0 when refresh = 1)")
+            .def(0.1)
+            .at_least(0.0),
+        ParamSpec::integer("cells_per_support",
+                           "cells per kernel support along each axis (1: 3^d cells searched, "
+                           "2: 5^d cells with fewer candidates)")
+            .def(2L)
+            .range(1, 4),
+        ParamSpec::integer("reorder_every",
+                           "sort the particles in cell order every this many steps for memory "
+                           "locality (0: never)")
+            .def(20L)
+            .at_least(0),
+    };
+  }
+
+  LinkedList(const Params& p, const ModelContext&)
+      : refresh_(p.integer("refresh")),
+        skin_fraction_(p.given("skin") || p.integer("refresh") > 1 ? p.real("skin") : 0.0),
+        cells_per_support_(static_cast<int>(p.integer("cells_per_support"))) {}
+
+  void build(const ParticleSet& ps, double kappa) override {
+    const std::size_t n = ps.size();
+    const double hmax = nnps::max_h(ps, n);
+    guard_.record(ps, kappa, skin_fraction_ * hmax);
+    const double support = kappa * hmax + guard_.skin();
+    const nnps::Box box = nnps::bounding_box(ps, n, ps.dim);
+    // The edge is a hair above support/cells so that a full reach spans exactly that many
+    // cells despite the rounding margin in gather(). At most ~8 cells per particle bounds
+    // the memory of sparse or elongated sets.
+    const double edge = support / cells_per_support_ * (1.0 + 1e-7);
+    grid_.build(ps, n, ps.dim, box, edge, 8 * n + 64);
+    dim_ = ps.dim;
+    n_real_ = ps.n_real;
+    built_step_ = last_query_step_;
+    built_ = true;
+  }
+
+  bool needs_rebuild(const ParticleSet& ps, long step) const override {
+    last_query_step_ = step;
+    if (!built_ || ps.dim != dim_ || ps.n_real != n_real_ || ps.size() != guard_.count())
+      return true;
+    if (step - built_step_ >= refresh_) return true;
+    return !guard_.holds(ps);
+  }
+
+  void candidates(const ParticleSet& ps, std::size_t i, std::vector<Index>& out) const override {
+    const double reach = 0.5 * guard_.kappa() * (ps.h[i] + guard_.h_max()) + guard_.skin();
+    grid_.gather(i, reach, out);
+  }
+
+  std::vector<Index> locality_order(const ParticleSet& ps) const override {
+    // Cell order of the real particles at their current positions, on the build's cells.
+    const std::size_t n = ps.n_real;
+    const double edge = built_ ? grid_.edge() : 2.0 * nnps::max_h(ps, n) / cells_per_support_;
+    nnps::CellGrid g;
+    g.build(ps, n, ps.dim, nnps::bounding_box(ps, n, ps.dim), edge, 8 * n + 64);
+    return g.sorted();
+  }
+
+ private:
+  long refresh_;
+  double skin_fraction_;
+  int cells_per_support_;
+  nnps::CellGrid grid_;
+  nnps::SkinGuard guard_;
+  int dim_ = 0;
+  std::size_t n_real_ = 0;
+  bool built_ = false;
+  long built_step_ = 0;
+  // needs_rebuild() is const but remembers the step it was last asked about, which is the
+  // step the following build() serves. Called from one thread, outside the pair loops.
+  mutable long last_query_step_ = 0;
+};
+
+}  // namespace
+}  // namespace armando
+
+ARMANDO_REGISTER(armando::LinkedList, "linked_list",
+                 "cell grid (counting sort) with adjacent-cell candidates, variable h, "
+                 "refresh with skin, and cell-order locality")

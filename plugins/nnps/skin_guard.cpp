@@ -1,0 +1,45 @@
+#include "skin_guard.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace armando::nnps {
+
+double max_h(const ParticleSet& ps, std::size_t count) {
+  double hm = 0.0;
+  const double* h = ps.h.data();
+  const auto n = static_cast<long>(count);
+#pragma omp parallel for reduction(max : hm) schedule(static)
+  for (long i = 0; i < n; ++i)
+    if (h[i] > hm) hm = h[i];
+  return hm;
+}
+
+void SkinGuard::record(const ParticleSet& ps, double kappa, double skin) {
+  const std::size_t n = ps.size();
+  for (std::size_t d = 0; d < 3; ++d) x0_[d].assign(ps.x[d].begin(), ps.x[d].begin() + n);
+  h_max_ = max_h(ps, n);
+  skin_ = skin;
+  kappa_ = kappa;
+}
+
+bool SkinGuard::holds(const ParticleSet& ps) const {
+  const std::size_t n = ps.size();
+  if (n != count()) return false;
+  double d2max = 0.0;
+  const auto nl = static_cast<long>(n);
+#pragma omp parallel for reduction(max : d2max) schedule(static)
+  for (long i = 0; i < nl; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const double dx = ps.x[0][k] - x0_[0][k];
+    const double dy = ps.x[1][k] - x0_[1][k];
+    const double dz = ps.x[2][k] - x0_[2][k];
+    const double d2 = dx * dx + dy * dy + dz * dz;
+    // Written so that NaN counts as "moved too far".
+    if (!(d2 <= d2max)) d2max = std::isnan(d2) ? std::numeric_limits<double>::infinity() : d2;
+  }
+  const double growth = 0.5 * kappa_ * (max_h(ps, n) - h_max_);
+  return 2.0 * std::sqrt(d2max) + growth <= skin_;
+}
+
+}  // namespace armando::nnps
