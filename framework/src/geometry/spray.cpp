@@ -1,0 +1,73 @@
+#include "armando/geometry/spray.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "armando/error.hpp"
+
+namespace armando::geometry {
+
+namespace {
+
+void check_options(const SprayOptions& o) {
+  if (!(o.dx > 0) || !std::isfinite(o.dx))
+    throw InputError("dx must be a positive number, got " + std::to_string(o.dx));
+  if (!(o.rho0 > 0) || !std::isfinite(o.rho0))
+    throw InputError("rho0 must be a positive density [kg/m^3], got " + std::to_string(o.rho0));
+  if (!(o.h_factor > 0) || !std::isfinite(o.h_factor))
+    throw InputError("h_factor must be positive, got " + std::to_string(o.h_factor));
+}
+
+}  // namespace
+
+SprayResult spray(const Mesh& mesh, const SprayOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  check_options(options);
+  SprayResult r;
+  SprayStats& st = r.stats;
+  st.dim = mesh.dim();
+  st.dx = options.dx;
+  st.bbox = bounding_box(mesh);
+  st.mesh_volume = mesh_volume(mesh);
+  st.inverted_tets = mesh.inverted_tets;
+  r.warnings = mesh.warnings;
+
+  const Lattice lattice =
+      make_lattice(st.bbox, options.dx, options.offset, st.dim, options.max_lattice_points);
+  const InsidePoints inside = lattice_points_inside(mesh, lattice);
+  st.particles = inside.index.size();
+  st.overlap_points = inside.duplicates;
+  if (inside.duplicates)
+    r.warnings.push_back(
+        std::to_string(inside.duplicates) +
+        " lattice points lie in two elements: the mesh overlaps itself (kept once)");
+  const SurfaceSamples surface = sample_surfaces(mesh, options.surfaces, options.dx, &r.warnings);
+  st.virtual_particles = surface.x.size();
+
+  ParticleSet& ps = r.particles;
+  ps.dim = st.dim;
+  const std::size_t n = st.particles + st.virtual_particles;
+  ps.resize(n);
+  ps.n_real = n;
+  ExtraField& normal = ps.add_field("normal", 3, "1", true, true);
+  const double mass = options.rho0 * std::pow(options.dx, st.dim);
+  const double h = options.h_factor * options.dx;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool wall = i >= st.particles;
+    const Vec3 x = wall ? surface.x[i - st.particles] : lattice.point(inside.index[i]);
+    for (int d = 0; d < 3; ++d) ps.x[d][i] = x[d];
+    if (wall)
+      for (int d = 0; d < 3; ++d) normal.data[3 * i + d] = surface.normal[i - st.particles][d];
+    ps.m[i] = mass;
+    ps.rho[i] = options.rho0;
+    ps.h[i] = h;
+    ps.material[i] = options.material;
+    ps.kind[i] = wall ? Kind::wall : Kind::fluid;
+    ps.id[i] = i;
+  }
+  st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+}  // namespace armando::geometry
