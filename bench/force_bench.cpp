@@ -1,0 +1,170 @@
+// A pressure + artificial-viscosity pair loop over the neighbour blocks of a 3D mercury
+// lattice: the cost of one right-hand-side pass with the search included.
+//
+//   OMP_NUM_THREADS=1 build/bench/force_bench --benchmark_repetitions=5
+//       --benchmark_report_aggregates_only=true
+//
+// The pair loop is written here (symmetric pressure form p_i/rho_i^2 + p_j/rho_j^2 and
+// Monaghan's viscosity, alpha = 1, beta = 2); the term plugins are not used, so this
+// measures the loop shape, not a particular plugin.
+#include <benchmark/benchmark.h>
+#include <omp.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "armando/neighbours.hpp"
+#include "armando/plugin_loader.hpp"
+
+namespace {
+
+using armando::Index;
+using armando::ParticleSet;
+
+constexpr double kDx = 1e-3;     // lattice spacing [m]
+constexpr double kRho0 = 13540;  // mercury [kg/m^3]
+constexpr double kC0 = 1490;     // [m/s]
+
+class CubicSpline3 final : public armando::Kernel {
+ public:
+  CubicSpline3() : Kernel(3) {}
+  double support() const override { return 2.0; }
+  double w(double q) const override {
+    constexpr double s = 0.31830988618379067;
+    if (q < 1.0) return s * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+    if (q < 2.0) return s * 0.25 * (2.0 - q) * (2.0 - q) * (2.0 - q);
+    return 0.0;
+  }
+  double dw(double q) const override {
+    constexpr double s = 0.31830988618379067;
+    if (q < 1.0) return s * (-3.0 * q + 2.25 * q * q);
+    if (q < 2.0) return -s * 0.75 * (2.0 - q) * (2.0 - q);
+    return 0.0;
+  }
+};
+
+// Mercury lattice with small random density and velocity perturbations, p from a linear EOS.
+ParticleSet mercury_lattice(int side, double h_over_dx) {
+  ParticleSet ps;
+  ps.dim = 3;
+  const auto n = static_cast<std::size_t>(side) * side * side;
+  ps.resize(n);
+  ps.n_real = n;
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::size_t k = 0;
+  for (int z = 0; z < side; ++z)
+    for (int y = 0; y < side; ++y)
+      for (int x = 0; x < side; ++x, ++k) {
+        ps.x[0][k] = x * kDx;
+        ps.x[1][k] = y * kDx;
+        ps.x[2][k] = z * kDx;
+        for (int d = 0; d < 3; ++d) ps.v[d][k] = u(rng);
+        ps.rho[k] = kRho0 * (1.0 + 1e-3 * u(rng));
+        ps.p[k] = kC0 * kC0 * (ps.rho[k] - kRho0);
+        ps.c[k] = kC0;
+        ps.m[k] = kRho0 * kDx * kDx * kDx;
+        ps.h[k] = h_over_dx * kDx;
+      }
+  return ps;
+}
+
+struct Rates {
+  std::vector<double> ax, ay, az, dedt;
+};
+
+// Rates of particle i from its block (writes slot i only).
+inline void pressure_and_viscosity(const ParticleSet& ps, std::size_t i,
+                                   const armando::NeighbourBlock& b, Rates& out) {
+  constexpr double alpha = 1.0, beta = 2.0;
+  const double pi_rho2 = ps.p[i] / (ps.rho[i] * ps.rho[i]);
+  const double vxi = ps.v[0][i], vyi = ps.v[1][i], vzi = ps.v[2][i];
+  double ax = 0.0, ay = 0.0, az = 0.0, de = 0.0;
+  for (std::size_t k = 0; k < b.n; ++k) {
+    const Index j = b.j[k];
+    const double vx = vxi - ps.v[0][j], vy = vyi - ps.v[1][j], vz = vzi - ps.v[2][j];
+    const double vr = vx * b.dx[k] + vy * b.dy[k] + vz * b.dz[k];
+    double visc = 0.0;
+    if (vr < 0.0) {
+      const double hij = 0.5 * (ps.h[i] + ps.h[j]);
+      const double mu = hij * vr / (b.r[k] * b.r[k] + 0.01 * hij * hij);
+      const double cij = 0.5 * (ps.c[i] + ps.c[j]);
+      const double rhoij = 0.5 * (ps.rho[i] + ps.rho[j]);
+      visc = (-alpha * cij * mu + beta * mu * mu) / rhoij;
+    }
+    const double f = ps.m[j] * (pi_rho2 + ps.p[j] / (ps.rho[j] * ps.rho[j]) + visc);
+    ax -= f * b.gx[k];
+    ay -= f * b.gy[k];
+    az -= f * b.gz[k];
+    de += 0.5 * f * (vx * b.gx[k] + vy * b.gy[k] + vz * b.gz[k]);
+  }
+  out.ax[i] = ax;
+  out.ay[i] = ay;
+  out.az[i] = az;
+  out.dedt[i] = de;
+}
+
+// Args: lattice side, 100 h/dx.
+void BM_ForcePass(benchmark::State& state) {
+  const ParticleSet ps = mercury_lattice(int(state.range(0)), state.range(1) / 100.0);
+  armando::Registry& r = armando::global_registry();
+  const auto& e = r.find("nnps", "linked_list");
+  auto grid = r.create<armando::NeighbourSearch>(
+      "linked_list",
+      armando::Params::from_yaml(YAML::Load("{}"), e.params, "bench", "nnps 'linked_list'"),
+      armando::ModelContext{});
+  grid->build(ps, 2.0);
+  const CubicSpline3 kernel;
+  const armando::KernelTable kt(kernel);
+  const long n = long(ps.size());
+  Rates rates;
+  for (auto* v : {&rates.ax, &rates.ay, &rates.az, &rates.dedt}) v->assign(ps.size(), 0.0);
+  long pairs = 0;
+  for (auto _ : state) {
+    pairs = 0;
+#pragma omp parallel reduction(+ : pairs)
+    {
+      std::vector<Index> cand;
+      armando::NeighbourBlock block;
+      cand.reserve(1024);
+      block.reserve(512);
+#pragma omp for schedule(dynamic, 256)
+      for (long i = 0; i < n; ++i) {
+        cand.clear();
+        grid->candidates(ps, std::size_t(i), cand);
+        armando::fill_block(ps, kt, std::size_t(i), cand, block);
+        pressure_and_viscosity(ps, std::size_t(i), block, rates);
+        pairs += long(block.n);
+      }
+    }
+    benchmark::DoNotOptimize(rates.ax.data());
+    benchmark::ClobberMemory();
+  }
+  // Momentum check: the symmetric form conserves it, so the summed force must vanish.
+  double fx = 0.0, fmax = 0.0;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    fx += ps.m[i] * rates.ax[i];
+    fmax = std::max(fmax, std::abs(ps.m[i] * rates.ax[i]));
+  }
+  state.counters["pairs_per_s"] =
+      benchmark::Counter(double(pairs), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["particles_per_s"] =
+      benchmark::Counter(double(n), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["neighbours"] = double(pairs) / double(n);
+  state.counters["net_force_rel"] = std::abs(fx) / (fmax * double(n));
+  state.counters["threads"] = omp_get_max_threads();
+}
+
+BENCHMARK(BM_ForcePass)
+    ->ArgNames({"side", "h100"})
+    ->ArgsProduct({{46}, {120, 201}})
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();
