@@ -26,7 +26,8 @@ class PolynomialEos final : public eos_support::PointwiseEos<PolynomialEos> {
             ParamSpec::real("t1", "Pa", "linear coefficient in tension; a1 when left out")
                 .def(std::nan("")),
             ParamSpec::real("t2", "Pa", "quadratic coefficient in tension").def(0.0),
-            eos_support::min_pressure_spec(), eos_support::viscosity_spec()};
+            eos_support::min_pressure_spec(),
+            eos_support::viscosity_spec()};
   }
 
   PolynomialEos(const Params& p, const ModelContext&)

@@ -25,19 +25,20 @@ class PuffEos final : public eos_support::PointwiseEos<PuffEos> {
   static constexpr const char* config_name = "puff";
 
   static std::vector<ParamSpec> parameters() {
-    return {eos_support::rho0_spec(),
-            ParamSpec::real("a1", "Pa", "linear coefficient (bulk modulus) in compression")
-                .positive(),
-            ParamSpec::real("a2", "Pa", "quadratic coefficient in compression").def(0.0),
-            ParamSpec::real("a3", "Pa", "cubic coefficient in compression").def(0.0),
-            ParamSpec::real("gamma0", "", "Grueneisen gamma at rho0").positive(),
-            ParamSpec::real("h0", "", "Grueneisen gamma of the hot expanded state as rho -> 0")
-                .at_least(0.0),
-            ParamSpec::real("es", "J/kg", "specific sublimation energy").positive(),
-            ParamSpec::real("t1", "Pa", "linear coefficient in cold expansion; a1 when left out")
-                .def(std::nan("")),
-            ParamSpec::real("t2", "Pa", "quadratic coefficient in cold expansion").def(0.0),
-            eos_support::min_pressure_spec(), eos_support::viscosity_spec()};
+    return {
+        eos_support::rho0_spec(),
+        ParamSpec::real("a1", "Pa", "linear coefficient (bulk modulus) in compression").positive(),
+        ParamSpec::real("a2", "Pa", "quadratic coefficient in compression").def(0.0),
+        ParamSpec::real("a3", "Pa", "cubic coefficient in compression").def(0.0),
+        ParamSpec::real("gamma0", "", "Grueneisen gamma at rho0").positive(),
+        ParamSpec::real("h0", "", "Grueneisen gamma of the hot expanded state as rho -> 0")
+            .at_least(0.0),
+        ParamSpec::real("es", "J/kg", "specific sublimation energy").positive(),
+        ParamSpec::real("t1", "Pa", "linear coefficient in cold expansion; a1 when left out")
+            .def(std::nan("")),
+        ParamSpec::real("t2", "Pa", "quadratic coefficient in cold expansion").def(0.0),
+        eos_support::min_pressure_spec(),
+        eos_support::viscosity_spec()};
   }
 
   PuffEos(const Params& p, const ModelContext&)

@@ -22,13 +22,14 @@ class ShockEos final : public eos_support::PointwiseEos<ShockEos> {
   static constexpr const char* config_name = "shock";
 
   static std::vector<ParamSpec> parameters() {
-    return {eos_support::rho0_spec(),
-            ParamSpec::real("c0", "m/s", "bulk sound speed (intercept of U_s = c0 + s u_p)")
-                .positive(),
-            ParamSpec::real("gamma0", "", "Grueneisen gamma at rho0 (Gamma rho = gamma0 rho0)")
-                .at_least(0.0),
-            ParamSpec::real("s", "", "slope of U_s = c0 + s u_p").at_least(0.0),
-            eos_support::min_pressure_spec(), eos_support::viscosity_spec()};
+    return {
+        eos_support::rho0_spec(),
+        ParamSpec::real("c0", "m/s", "bulk sound speed (intercept of U_s = c0 + s u_p)").positive(),
+        ParamSpec::real("gamma0", "", "Grueneisen gamma at rho0 (Gamma rho = gamma0 rho0)")
+            .at_least(0.0),
+        ParamSpec::real("s", "", "slope of U_s = c0 + s u_p").at_least(0.0),
+        eos_support::min_pressure_spec(),
+        eos_support::viscosity_spec()};
   }
 
   ShockEos(const Params& p, const ModelContext&)
@@ -54,8 +55,9 @@ class ShockEos final : public eos_support::PointwiseEos<ShockEos> {
   [[noreturn]] void reject(double rho, double) const {
     std::ostringstream m;
     m.precision(10);
-    m << "eos 'shock': density " << rho << " kg/m^3 reaches the Hugoniot limit rho0 s/(s-1) = "
-      << rho0_ * (sm1_ + 1.0) / sm1_ << " kg/m^3, where the shock pressure diverges";
+    m << "eos 'shock': density " << rho
+      << " kg/m^3 reaches the Hugoniot limit rho0 s/(s-1) = " << rho0_ * (sm1_ + 1.0) / sm1_
+      << " kg/m^3, where the shock pressure diverges";
     throw RunError(m.str());
   }
 

@@ -1,9 +1,9 @@
 // Gaussian kernel (Gingold & Monaghan 1977) cut at q = truncation (default 3).
 //
 // The plain Gaussian normalisation (pi^(-d/2)) leaves out the tail beyond the cut, a relative
-// deficit of 1.2e-4 in 3D at q = 3. Here the constant is computed on the truncated support
-// itself, so that the integral of w over the ball q < truncation is exactly one in each
-// dimension:
+// deficit at q = 3 of 2.2e-5 (1D), 1.2e-4 (2D) and 4.4e-4 (3D). Here the constant is computed on
+// the truncated support itself, so that the integral of w over the ball q < truncation is exactly
+// one in each dimension:
 //   1D: 1 / (sqrt(pi) erf(T))
 //   2D: 1 / (pi (1 - exp(-T^2)))
 //   3D: 1 / (pi^(3/2) erf(T) - 2 pi T exp(-T^2))

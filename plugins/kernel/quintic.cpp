@@ -1,4 +1,8 @@
 // Quintic spline kernel of Morris (1996), support q < 3.
+//
+// Normalisation: 1/120, 7/(478 pi), 1/(120 pi) in 1D, 2D, 3D. The 3D constant often quoted,
+// 3/(359 pi) (e.g. Liu & Liu 2003), integrates to 360/359; 1/(120 pi) follows exactly from
+// the integral of q^2 (a - q)^5 over [0, a], which is a^8 / 168.
 #include <numbers>
 
 #include "armando/kernel.hpp"
@@ -39,7 +43,7 @@ class QuinticKernel final : public Kernel {
  private:
   static double norm(int dim) {
     constexpr double pi = std::numbers::pi;
-    return dim == 1 ? 1.0 / 120.0 : dim == 2 ? 7.0 / (478.0 * pi) : 3.0 / (359.0 * pi);
+    return dim == 1 ? 1.0 / 120.0 : dim == 2 ? 7.0 / (478.0 * pi) : 1.0 / (120.0 * pi);
   }
   double alpha_;
 };
