@@ -1,2 +1,58 @@
+// armando: the command-line program. Each subcommand lives in cmd_<name>.cpp.
 #include <cstdio>
-int main() { std::puts("armando"); return 0; }
+#include <cstring>
+#include <string>
+
+#include "armando/version.hpp"
+#include "cli.hpp"
+#include "commands.hpp"
+
+namespace {
+
+void usage(std::FILE* f) {
+  std::fprintf(f,
+               "usage: armando <command> [options]\n"
+               "\n"
+               "commands:\n"
+               "  run CASE.yaml       run a case (armando run --help)\n"
+               "  check CASE.yaml     validate a case; --print writes it with every default\n"
+               "  plugins             list the registered models and their libraries\n"
+               "  describe CAT/NAME   the parameters of a model (--all --markdown: reference)\n"
+               "  eos NAME K=V ...    pressure and sound speed of an EOS at --rho, --e\n"
+               "  spray MESH --dx DX  particles on a lattice inside a tetrahedral mesh\n"
+               "\n"
+               "  --version           print the version\n"
+               "exit codes: 0 ok, 1 run failed, 2 bad input\n");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace armando::app;
+  if (argc < 2) {
+    usage(stderr);
+    return exit_bad_input;
+  }
+  const std::string cmd = argv[1];
+  if (cmd == "--help" || cmd == "-h" || cmd == "help") {
+    usage(stdout);
+    return exit_ok;
+  }
+  if (cmd == "--version" || cmd == "version") {
+    std::printf("armando %s (plugin ABI %d)\n", armando::version, armando::abi_version);
+    return exit_ok;
+  }
+  struct Sub {
+    const char* name;
+    int (*fn)(int, char**);
+  };
+  const Sub subs[] = {{"run", cmd_run},         {"check", cmd_check}, {"plugins", cmd_plugins},
+                      {"describe", cmd_describe}, {"eos", cmd_eos},   {"spray", cmd_spray}};
+  for (const auto& s : subs)
+    if (cmd == s.name) return s.fn(argc - 1, argv + 1);
+  std::string msg = "unknown command '" + cmd + "'";
+  if (cmd == "-r" || cmd.rfind("--", 0) == 0) msg = "options come after the command";
+  std::fprintf(stderr, "armando: error: %s; commands: run, check, plugins, describe, eos, spray\n",
+               msg.c_str());
+  return exit_bad_input;
+}

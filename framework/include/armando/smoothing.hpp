@@ -14,6 +14,9 @@ class SmoothingUpdate {
   virtual ~SmoothingUpdate() = default;
   // Update h of the real particles after a step of dt (rates.drhodt may be used).
   virtual void update(ParticleSet& ps, const Rates& rates, double dt) = 0;
+  // True when update() reads rates.drhodt: the simulation then fills it from the continuity
+  // form even when density comes from a summation.
+  virtual bool needs_density_rate() const { return false; }
 };
 
 }  // namespace armando

@@ -1,0 +1,28 @@
+// Small helpers shared by the subcommands: argument scanning and error reporting.
+#pragma once
+
+#include <cstdio>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace armando::app {
+
+inline constexpr int exit_ok = 0;
+inline constexpr int exit_run_failed = 1;
+inline constexpr int exit_bad_input = 2;
+
+// Print "armando: error: <msg>" on stderr and return exit_bad_input.
+int bad_input(const std::string& msg);
+
+// True when argv holds -h or --help.
+bool wants_help(int argc, char** argv);
+
+// Run a subcommand body, mapping exceptions to exit codes and messages:
+// InputError -> 2, RunError -> 1, anything else -> 1 with "internal error".
+int guarded(const std::function<int()>& body);
+
+// Set up console logging (and optionally a log file).
+void setup_logging(bool quiet, const std::string& log_file = "");
+
+}  // namespace armando::app

@@ -1,0 +1,106 @@
+// armando run CASE.yaml [--output DIR] [--steps N] [--set KEY=VALUE ...] [--summary-json FILE]
+//                       [--restart CHECKPOINT.h5] [--quiet]
+#include <spdlog/spdlog.h>
+
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "armando/case.hpp"
+#include "armando/io/atomic_file.hpp"
+#include "armando/plugin_loader.hpp"
+#include "armando/simulation.hpp"
+#include "cli.hpp"
+#include "commands.hpp"
+
+namespace armando::app {
+
+namespace {
+
+void run_usage() {
+  std::printf(
+      "usage: armando run CASE.yaml [options]\n"
+      "  --output DIR          output folder (default: output.dir of the case, else out/<name>)\n"
+      "  --steps N             stop at step N (overrides time.steps)\n"
+      "  --set KEY=VALUE       override a case key by its dotted path, value parsed as YAML,\n"
+      "                        e.g. --set time.dt=1e-7 --set terms.1.alpha=0.5 (repeatable)\n"
+      "  --restart FILE.h5     continue from a checkpoint written by an earlier run\n"
+      "  --summary-json FILE   write the run summary (speed, phases, memory) as JSON\n"
+      "  --quiet               warnings and errors only\n"
+      "SIGINT/SIGTERM finish the current step, write a checkpoint and stop (exit 1).\n");
+}
+
+extern "C" void on_signal(int) { Simulation::request_stop(); }
+
+}  // namespace
+
+int cmd_run(int argc, char** argv) {
+  if (wants_help(argc, argv)) {
+    run_usage();
+    return exit_ok;
+  }
+  return guarded([&]() -> int {
+    std::string case_file, output, summary, restart;
+    std::vector<std::string> sets;
+    long steps = -1;
+    bool quiet = false;
+    for (int i = 1; i < argc; ++i) {
+      const std::string a = argv[i];
+      auto value = [&](const char* opt) -> std::string {
+        if (i + 1 >= argc) throw InputError(std::string(opt) + " needs a value");
+        return argv[++i];
+      };
+      if (a == "--output" || a == "-o") output = value("--output");
+      else if (a == "--steps") {
+        const std::string v = value("--steps");
+        try {
+          std::size_t pos = 0;
+          steps = std::stol(v, &pos);
+          if (pos != v.size() || steps < 0) throw 0;
+        } catch (...) {
+          throw InputError("--steps needs a whole number >= 0, got '" + v + "'");
+        }
+      } else if (a == "--set") sets.push_back(value("--set"));
+      else if (a.rfind("--set=", 0) == 0) sets.push_back(a.substr(6));
+      else if (a == "--summary-json") summary = value("--summary-json");
+      else if (a == "--restart") restart = value("--restart");
+      else if (a == "--quiet" || a == "-q") quiet = true;
+      else if (!a.empty() && a[0] == '-') throw InputError("run: unknown option '" + a + "' (see armando run --help)");
+      else if (case_file.empty()) case_file = a;
+      else throw InputError("run: more than one case file given ('" + case_file + "', '" + a + "')");
+    }
+    if (case_file.empty()) throw InputError("run: no case file given (armando run CASE.yaml)");
+
+    setup_logging(quiet);
+    Registry& reg = global_registry();
+    const Case c = load_case(case_file, sets, reg);
+    RunOptions opt;
+    opt.output_dir = output;
+    opt.max_steps = steps;
+    opt.restart = restart;
+    opt.quiet = quiet;
+    Simulation sim(c, reg, opt);
+    setup_logging(quiet, (sim.output_dir() / c.output.string("log_file")).string());
+    spdlog::info("armando {}: case '{}' ({}D), {} particles, output in {}", version, c.name, c.dim,
+                 sim.particles().n_real, sim.output_dir().string());
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
+    const RunSummary s = sim.run();
+    spdlog::info("done: {} steps in {:.3f} s, {:.4g} particle-steps/s, {:.4g} pairs/s, "
+                 "{:.1f} neighbours, peak memory {:.1f} MiB",
+                 s.steps, s.wall_s, s.particle_steps_per_s, s.pairs_per_s, s.mean_neighbours,
+                 static_cast<double>(s.peak_rss_bytes) / 1048576.0);
+    spdlog::info("phases [s]: neighbours {:.3f}, density {:.3f}, eos {:.3f}, forces {:.3f}, "
+                 "integration {:.3f}, boundaries {:.3f}, sources {:.3f}, output {:.3f}",
+                 s.phases.neighbours, s.phases.density, s.phases.eos, s.phases.forces,
+                 s.phases.integration, s.phases.boundaries, s.phases.sources, s.phases.output);
+    if (!summary.empty()) write_file_atomic(summary, s.to_json());
+    std::printf("output written to %s\n", sim.output_dir().string().c_str());
+    return exit_ok;
+  });
+}
+
+}  // namespace armando::app

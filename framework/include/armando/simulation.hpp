@@ -1,0 +1,137 @@
+// The simulation: owns the particle set and the models a case selects, runs the step loop.
+#pragma once
+
+#include <array>
+#include <atomic>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "armando/boundary.hpp"
+#include "armando/case.hpp"
+#include "armando/density.hpp"
+#include "armando/eos.hpp"
+#include "armando/integrator.hpp"
+#include "armando/kernel.hpp"
+#include "armando/neighbours.hpp"
+#include "armando/smoothing.hpp"
+#include "armando/source.hpp"
+#include "armando/term.hpp"
+#include "armando/writer.hpp"
+
+namespace armando {
+
+// Seconds spent per phase of the step, for the run summary.
+struct PhaseTimes {
+  double neighbours = 0, density = 0, eos = 0, forces = 0, integration = 0, boundaries = 0,
+         sources = 0, output = 0;
+};
+
+struct RunSummary {
+  std::size_t particles = 0;
+  std::size_t ghosts = 0;  // mean ghosts per step
+  long steps = 0;
+  double wall_s = 0;
+  double particle_steps_per_s = 0;
+  double mean_neighbours = 0;
+  double pairs_per_s = 0;
+  long peak_rss_bytes = 0;
+  double final_time = 0;
+  PhaseTimes phases;
+  std::string to_json() const;
+};
+
+struct RunOptions {
+  std::filesystem::path output_dir;  // overrides output.dir when not empty
+  long max_steps = -1;               // overrides time.steps when >= 0
+  std::filesystem::path restart;     // checkpoint to continue from
+  bool quiet = false;
+};
+
+class Simulation final : public Driver {
+ public:
+  // Build every model of the case and the initial particles (or read the restart state).
+  Simulation(const Case& c, Registry& reg, const RunOptions& opt);
+  ~Simulation() override;
+
+  // Run to the end; returns the summary. Throws RunError on NaN, negative density, I/O.
+  RunSummary run();
+
+  // Driver
+  ParticleSet& particles() override { return ps_; }
+  Rates& rates() override { return rates_; }
+  void evaluate(double t, double dt) override;
+  bool density_from_rate() const override { return !density_->is_summation(); }
+  void update_smoothing(double dt) override;
+
+  // Single steps (tests): advance one step with the step-size rule of the case.
+  void advance();
+  long step() const { return step_; }
+  double time() const { return time_; }
+  double dt() const { return dt_; }
+  const std::filesystem::path& output_dir() const { return out_dir_; }
+  void write_checkpoint(const std::filesystem::path& file) const;
+
+  // Conserved totals over real particles (mass, momentum, kinetic + internal energy).
+  struct Totals {
+    double mass = 0, kinetic = 0, internal = 0;
+    std::array<double, 3> momentum{0, 0, 0};
+    double energy() const { return kinetic + internal; }
+  };
+  Totals totals() const;
+
+  // Ask the run loop to stop after the current step (signal handlers set this).
+  static void request_stop();
+
+ private:
+  double choose_dt();
+  void check_state() const;
+  void write_outputs(bool final_frame);
+  void maybe_reorder();
+
+  Case case_;
+  RunOptions opt_;
+  ParticleSet ps_;
+  Rates rates_;
+
+  std::shared_ptr<Kernel> kernel_;
+  KernelTable table_;
+  std::shared_ptr<NeighbourSearch> nnps_;
+  std::shared_ptr<DensityScheme> density_;
+  std::shared_ptr<SmoothingUpdate> smoothing_;
+  std::shared_ptr<Integrator> integrator_;
+  std::vector<std::shared_ptr<Eos>> eos_;
+  std::vector<const Eos*> eos_raw_;
+  std::vector<std::vector<Index>> by_material_;
+  std::vector<std::shared_ptr<Term>> terms_;
+  std::vector<std::shared_ptr<Boundary>> boundaries_;
+  std::vector<std::shared_ptr<Source>> sources_;
+  struct ActiveWriter {
+    std::shared_ptr<Writer> writer;
+    long every = 1;
+  };
+  std::vector<ActiveWriter> writers_;
+  bool uses_prepass_ = false;
+  bool need_rate_for_h_ = false;
+  long reorder_every_ = 0;
+  bool force_rebuild_ = true;
+
+  long step_ = 0;
+  long end_step_ = 0;
+  double time_ = 0;
+  double dt_ = 0;
+  double end_time_ = 0;
+  bool first_step_ = true;
+  bool warned_cfl_ = false;
+  long checkpoint_every_ = 0;
+  std::filesystem::path out_dir_;
+  PhaseTimes phases_;
+  double pair_count_ = 0;  // neighbour pairs visited in force passes
+  double ghost_sum_ = 0;
+  long evaluations_ = 0;
+  std::map<std::string, std::vector<double>> restored_rates_;
+};
+
+}  // namespace armando

@@ -1,0 +1,496 @@
+#include "armando/case.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include "armando/plugin_loader.hpp"
+
+namespace armando {
+
+namespace fs = std::filesystem;
+
+const std::vector<ParamSpec>& time_parameters() {
+  static const std::vector<ParamSpec> s = {
+      ParamSpec::real("dt", "s", "fixed time step; 0 = from the CFL condition every step")
+          .def(0.0)
+          .at_least(0.0),
+      ParamSpec::integer("steps", "number of steps; 0 = run to end_time").def(0).at_least(0),
+      ParamSpec::real("end_time", "s", "stop time when steps is 0").def(0.0).at_least(0.0),
+      ParamSpec::real("courant", "", "Courant number of the CFL condition dt <= C h/(c+|v|)")
+          .def(0.3)
+          .positive(),
+      ParamSpec::real("force_factor", "", "factor of the force condition dt <= f sqrt(h/|a|)")
+          .def(0.25)
+          .positive(),
+      ParamSpec::integer("print_every", "progress line every N steps; 0 = about 20 lines a run")
+          .def(0)
+          .at_least(0),
+  };
+  return s;
+}
+
+const std::vector<ParamSpec>& output_parameters() {
+  static const std::vector<ParamSpec> s = {
+      ParamSpec::string("dir", "output folder; default out/<case name>").def(""),
+      ParamSpec::integer("checkpoint_every", "HDF5 checkpoint every N steps (0: only at the end)")
+          .def(0)
+          .at_least(0),
+      ParamSpec::boolean("checkpoint", "write checkpoints at all").def(true),
+      ParamSpec::string("log_file", "log file name inside the output folder").def("armando.log"),
+  };
+  return s;
+}
+
+const std::vector<ParamSpec>& region_parameters() {
+  static const std::vector<ParamSpec> s = {
+      ParamSpec::choice("shape", {"box", "cylinder", "sphere", "file", "mesh"},
+                        "what the particles fill"),
+      ParamSpec::string("material", "material name (a key of materials:)").def(""),
+      ParamSpec::choice("kind", {"fluid", "wall"}, "fluid moves; wall particles stay fixed")
+          .def("fluid"),
+      ParamSpec::real("dx", "m", "lattice spacing").def(0.0).at_least(0.0),
+      ParamSpec::choice("offset", {"cell", "node"},
+                        "lattice points at cell centres (min + (k+1/2) dx) or nodes (min + k dx)")
+          .def("cell"),
+      ParamSpec::reals("min", "m", "box: lower corner").def(std::vector<double>{}),
+      ParamSpec::reals("max", "m", "box: upper corner").def(std::vector<double>{}),
+      ParamSpec::reals("centre", "m", "sphere centre, cylinder base centre").def(std::vector<double>{}),
+      ParamSpec::reals("axis", "m", "cylinder axis vector (its length is ignored)")
+          .def(std::vector<double>{0, 0, 1}),
+      ParamSpec::real("radius", "m", "sphere or cylinder radius").def(0.0).at_least(0.0),
+      ParamSpec::real("length", "m", "cylinder length along its axis").def(0.0).at_least(0.0),
+      ParamSpec::string("path", "file or mesh: path (relative to the case file)").def(""),
+      ParamSpec::real("scale", "", "mesh: length unit of the mesh file in m (0.01 for cm)")
+          .def(1.0)
+          .positive(),
+      ParamSpec::real("h", "m", "smoothing length; 0 = h_factor * dx").def(0.0).at_least(0.0),
+      ParamSpec::real("h_factor", "", "smoothing length as a multiple of dx").def(1.3).positive(),
+      ParamSpec::real("rho", "kg/m^3", "initial density; 0 = the material's rho0")
+          .def(0.0)
+          .at_least(0.0),
+      ParamSpec::real("mass", "kg", "particle mass; 0 = rho dx^dim").def(0.0).at_least(0.0),
+      ParamSpec::real("e", "J/kg", "initial specific internal energy").def(0.0),
+      ParamSpec::reals("v", "m/s", "initial velocity").def(std::vector<double>{}),
+      ParamSpec::real("temperature_rise", "K", "uniform heating, e += specific_heat * dT")
+          .def(0.0),
+      ParamSpec::real("heat_peak_e", "J/kg", "Gaussian heating: peak specific energy added")
+          .def(0.0),
+      ParamSpec::real("heat_peak_temperature", "K", "Gaussian heating: peak temperature rise")
+          .def(0.0),
+      ParamSpec::real("heat_sigma", "m", "Gaussian heating: standard deviation").def(0.0).at_least(0.0),
+      ParamSpec::reals("heat_centre", "m", "Gaussian heating: centre").def(std::vector<double>{}),
+      ParamSpec::reals("heat_axis", "m",
+                       "Gaussian heating: if given, distance is measured from this axis "
+                       "through heat_centre (a heated core)")
+          .def(std::vector<double>{}),
+      ParamSpec::boolean("exclusive", "skip points that an earlier region already holds")
+          .def(true),
+  };
+  return s;
+}
+
+const std::vector<ParamSpec>& material_parameters() {
+  static const std::vector<ParamSpec> s = {
+      ParamSpec::real("specific_heat", "J/(kg K)",
+                      "specific heat; gives temperature = e/specific_heat (0: unknown)")
+          .def(0.0)
+          .at_least(0.0),
+  };
+  return s;
+}
+
+namespace {
+
+SourceLocation loc(const YAML::Node& n, const fs::path& file) {
+  SourceLocation l;
+  l.file = file.string();
+  if (n && !n.Mark().is_null()) {
+    l.line = n.Mark().line + 1;
+    l.column = n.Mark().column + 1;
+  }
+  return l;
+}
+
+const std::vector<std::string>& top_level_keys() {
+  static const std::vector<std::string> k = {
+      "name",       "dimension", "plugins", "kernel",     "nnps",      "density",
+      "smoothing",  "integrator", "time",   "materials",  "particles", "terms",
+      "boundaries", "sources",   "output",  "description"};
+  return k;
+}
+
+// A model section: a map with `type:` (or a bare name) plus the model's parameters.
+ModelChoice read_model(const YAML::Node& node, const std::string& category,
+                       const std::string& path, const std::string& fallback, const Case& c,
+                       const Registry& reg, const std::string& type_key = "type",
+                       const std::vector<std::string>& extra_ignore = {}) {
+  ModelChoice m;
+  m.path = path;
+  m.where = loc(node, c.file);
+  YAML::Node params;
+  if (!node || node.IsNull()) {
+    m.type = fallback;
+  } else if (node.IsScalar()) {
+    m.type = node.Scalar();
+  } else if (node.IsMap()) {
+    const YAML::Node t = node[type_key];
+    if (!t) {
+      if (fallback.empty())
+        throw InputError(m.where, path + " needs '" + type_key + ":' naming a " + category +
+                                      " (known: " + join(reg.names(category)) + ")");
+      m.type = fallback;
+    } else {
+      m.type = t.Scalar();
+      m.where = loc(t, c.file);
+    }
+    params = node;
+  } else {
+    throw InputError(m.where, path + " must be a " + category + " name or a map with '" +
+                                  type_key + ":'");
+  }
+  const Registry::Entry& e = reg.find(category, m.type, m.where.str());
+  std::vector<std::string> ignore = {type_key};
+  ignore.insert(ignore.end(), extra_ignore.begin(), extra_ignore.end());
+  m.params = Params::from_yaml(params, e.params, c.file.string(),
+                               category + " '" + m.type + "' (" + path + ")", ignore);
+  return m;
+}
+
+std::vector<ModelChoice> read_model_list(const YAML::Node& node, const std::string& category,
+                                         const std::string& key, const Case& c,
+                                         const Registry& reg) {
+  std::vector<ModelChoice> out;
+  if (!node || node.IsNull()) return out;
+  if (!node.IsSequence())
+    throw InputError(loc(node, c.file), key + " must be a list of " + category + " entries");
+  for (std::size_t i = 0; i < node.size(); ++i)
+    out.push_back(read_model(node[i], category, key + "[" + std::to_string(i) + "]", "", c, reg));
+  return out;
+}
+
+void check_top_level(const YAML::Node& root, const Case& c) {
+  if (!root.IsMap()) throw InputError(loc(root, c.file), "a case file must be a YAML map");
+  for (auto it = root.begin(); it != root.end(); ++it) {
+    const std::string key = it->first.Scalar();
+    bool ok = false;
+    for (const auto& k : top_level_keys()) ok = ok || k == key;
+    if (!ok) {
+      std::string msg = "unknown key '" + key + "'";
+      const std::string near = nearest_match(key, top_level_keys());
+      if (!near.empty()) msg += "; did you mean '" + near + "'?";
+      msg += " known: " + join(top_level_keys());
+      throw InputError(loc(it->first, c.file), msg);
+    }
+  }
+}
+
+void fill_case(Case& c, Registry& reg) {
+  const YAML::Node& root = c.root;
+  check_top_level(root, c);
+
+  // Plugins named by the case load before anything is looked up.
+  if (const YAML::Node pl = root["plugins"]) {
+    if (!pl.IsSequence()) throw InputError(loc(pl, c.file), "plugins must be a list of paths");
+    PluginLoader loader(reg);
+    for (const auto& p : pl) {
+      fs::path f = p.Scalar();
+      if (f.is_relative()) f = c.dir / f;
+      try {
+        loader.load_library(f);
+      } catch (const InputError& e) {
+        throw InputError(loc(p, c.file), e.what());
+      }
+      c.plugin_files.push_back(f.string());
+    }
+  }
+
+  c.name = root["name"] ? root["name"].Scalar() : c.file.stem().string();
+  if (c.name.empty()) c.name = "case";
+  if (const YAML::Node d = root["dimension"]) {
+    try {
+      c.dim = d.as<int>();
+    } catch (...) {
+      throw InputError(loc(d, c.file), "dimension must be 1, 2 or 3");
+    }
+    if (c.dim < 1 || c.dim > 3) throw InputError(loc(d, c.file), "dimension must be 1, 2 or 3");
+  }
+
+  c.kernel = read_model(root["kernel"], "kernel", "kernel", "cubic_spline", c, reg);
+  c.nnps = read_model(root["nnps"], "nnps", "nnps", "linked_list", c, reg);
+  c.density = read_model(root["density"], "density", "density", "continuity", c, reg);
+  c.smoothing = read_model(root["smoothing"], "smoothing", "smoothing", "constant", c, reg);
+  c.integrator = read_model(root["integrator"], "integrator", "integrator", "leapfrog", c, reg);
+  c.terms = read_model_list(root["terms"], "term", "terms", c, reg);
+  c.boundaries = read_model_list(root["boundaries"], "boundary", "boundaries", c, reg);
+  c.sources = read_model_list(root["sources"], "source", "sources", c, reg);
+  c.time = Params::from_yaml(root["time"], time_parameters(), c.file.string(), "time");
+  if (c.time.integer("steps") == 0 && c.time.real("end_time") == 0.0)
+    throw InputError(loc(root["time"], c.file), "time: give steps or end_time");
+
+  // Materials: a map name -> {eos: NAME, eos parameters..., specific_heat}.
+  const YAML::Node mats = root["materials"];
+  if (!mats || !mats.IsMap() || mats.size() == 0)
+    throw InputError(loc(mats ? mats : root, c.file),
+                     "materials: needs at least one material (name: {eos: ..., ...})");
+  std::vector<std::string> mat_keys;
+  for (const auto& s : material_parameters()) mat_keys.push_back(s.name);
+  for (auto it = mats.begin(); it != mats.end(); ++it) {
+    MaterialChoice m;
+    m.name = it->first.Scalar();
+    const std::string path = "materials." + m.name;
+    if (!it->second.IsMap())
+      throw InputError(loc(it->second, c.file), path + " must be a map with 'eos:'");
+    std::vector<std::string> ignore = mat_keys;
+    m.eos = read_model(it->second, "eos", path, "", c, reg, "eos", ignore);
+    // Framework keys of the material, validated on their own.
+    YAML::Node own(YAML::NodeType::Map);
+    for (const auto& k : mat_keys)
+      if (it->second[k]) own[k] = it->second[k];
+    m.props = Params::from_yaml(own, material_parameters(), c.file.string(), path);
+    c.materials.push_back(std::move(m));
+  }
+
+  const YAML::Node parts = root["particles"];
+  if (!parts || !parts.IsSequence() || parts.size() == 0)
+    throw InputError(loc(parts ? parts : root, c.file),
+                     "particles: needs a list of regions (shape: box|cylinder|sphere|file|mesh)");
+  for (std::size_t i = 0; i < parts.size(); ++i)
+    c.regions.push_back(Params::from_yaml(parts[i], region_parameters(), c.file.string(),
+                                          "particles[" + std::to_string(i) + "]"));
+
+  const YAML::Node out = root["output"];
+  c.output = Params::from_yaml(out, output_parameters(), c.file.string(), "output", {"writers"});
+  if (out && out["writers"]) {
+    const YAML::Node ws = out["writers"];
+    if (!ws.IsSequence()) throw InputError(loc(ws, c.file), "output.writers must be a list");
+    for (std::size_t i = 0; i < ws.size(); ++i) {
+      WriterChoice w;
+      w.model = read_model(ws[i], "writer", "output.writers[" + std::to_string(i) + "]", "", c,
+                           reg, "type", {"every", "fields"});
+      if (ws[i].IsMap() && ws[i]["every"]) {
+        try {
+          w.every = ws[i]["every"].as<long>();
+        } catch (...) {
+          w.every = 0;
+        }
+        if (w.every < 1)
+          throw InputError(loc(ws[i]["every"], c.file), "every must be a whole number >= 1");
+      }
+      if (ws[i].IsMap() && ws[i]["fields"]) {
+        for (const auto& f : ws[i]["fields"]) w.fields.push_back(f.Scalar());
+      }
+      c.writers.push_back(std::move(w));
+    }
+  }
+}
+
+YAML::Node parse_yaml(const std::string& text, const fs::path& file) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    SourceLocation l{file.string(), e.mark.line + 1, e.mark.column + 1};
+    throw InputError(l, "YAML syntax error: " + e.msg);
+  }
+}
+
+}  // namespace
+
+void apply_overrides(YAML::Node& root, const std::vector<std::string>& sets) {
+  for (const auto& s : sets) {
+    const auto eq = s.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw InputError("--set " + s + ": expected KEY=VALUE (e.g. time.dt=1e-7)");
+    const std::string key = s.substr(0, eq);
+    YAML::Node value;
+    try {
+      value = YAML::Load(s.substr(eq + 1));
+    } catch (const YAML::Exception& e) {
+      throw InputError("--set " + s + ": value is not valid YAML: " + e.msg);
+    }
+    std::vector<std::string> parts;
+    std::stringstream ss(key);
+    for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
+    // Walk with fresh handles: yaml-cpp nodes are references, assignment rebinds.
+    std::vector<YAML::Node> chain{root};
+    for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+      YAML::Node cur = chain.back();
+      const std::string& p = parts[i];
+      if (cur.IsSequence()) {
+        std::size_t idx = 0;
+        try {
+          idx = std::stoul(p);
+        } catch (...) {
+          throw InputError("--set " + s + ": '" + p + "' must be a list index");
+        }
+        if (idx > cur.size()) throw InputError("--set " + s + ": index " + p + " out of range");
+        if (idx == cur.size()) cur.push_back(YAML::Node(YAML::NodeType::Map));  // append
+        chain.push_back(cur[idx]);
+      } else {
+        if (cur.IsScalar()) {
+          // "smoothing: constant" is shorthand for {type: constant}; keys go into the map.
+          const std::string t = cur.Scalar();
+          cur = YAML::Node(YAML::NodeType::Map);
+          cur["type"] = t;
+        }
+        if (!cur[p]) cur[p] = YAML::Node(YAML::NodeType::Map);
+        chain.push_back(cur[p]);
+      }
+    }
+    YAML::Node last = chain.back();
+    if (last.IsScalar() && !last.Scalar().empty()) {
+      const std::string t = last.Scalar();
+      last = YAML::Node(YAML::NodeType::Map);
+      last["type"] = t;
+    }
+    if (last.IsSequence()) {
+      std::size_t idx = 0;
+      try {
+        idx = std::stoul(parts.back());
+      } catch (...) {
+        throw InputError("--set " + s + ": '" + parts.back() + "' must be a list index");
+      }
+      if (idx >= last.size()) throw InputError("--set " + s + ": index out of range");
+      last[idx] = value;
+    } else {
+      last[parts.back()] = value;
+    }
+  }
+}
+
+Case load_case_text(const std::string& yaml, const fs::path& dir,
+                    const std::vector<std::string>& sets, Registry& reg) {
+  Case c;
+  c.dir = dir;
+  c.root = parse_yaml(yaml, c.file);
+  apply_overrides(c.root, sets);
+  fill_case(c, reg);
+  return c;
+}
+
+Case load_case(const fs::path& file, const std::vector<std::string>& sets, Registry& reg) {
+  std::ifstream in(file);
+  if (!in) throw InputError("cannot read case file " + file.string());
+  std::stringstream ss;
+  ss << in.rdbuf();
+  Case c;
+  c.file = file;
+  c.dir = file.parent_path().empty() ? fs::path(".") : file.parent_path();
+  c.root = parse_yaml(ss.str(), file);
+  apply_overrides(c.root, sets);
+  fill_case(c, reg);
+  return c;
+}
+
+int Case::material_index(const std::string& name, const SourceLocation& where) const {
+  for (std::size_t i = 0; i < materials.size(); ++i)
+    if (materials[i].name == name) return static_cast<int>(i);
+  const auto names = material_names();
+  std::string msg = "material '" + name + "' is not defined";
+  const std::string near = nearest_match(name, names);
+  if (!near.empty()) msg += "; did you mean '" + near + "'?";
+  throw InputError(where, msg + " materials: " + join(names));
+}
+
+std::vector<std::string> Case::material_names() const {
+  std::vector<std::string> n;
+  for (const auto& m : materials) n.push_back(m.name);
+  return n;
+}
+
+namespace {
+void emit_value(YAML::Emitter& out, const ParamValue& v) {
+  if (auto* d = std::get_if<double>(&v)) {
+    out << to_string(v);
+    (void)d;
+  } else if (auto* l = std::get_if<long>(&v)) {
+    out << *l;
+  } else if (auto* b = std::get_if<bool>(&v)) {
+    out << *b;
+  } else if (auto* s = std::get_if<std::string>(&v)) {
+    out << YAML::DoubleQuoted << *s;
+  } else if (auto* a = std::get_if<std::vector<double>>(&v)) {
+    out << YAML::Flow << YAML::BeginSeq;
+    for (double x : *a) out << to_string(ParamValue(x));
+    out << YAML::EndSeq;
+  } else if (auto* ss = std::get_if<std::vector<std::string>>(&v)) {
+    out << YAML::Flow << YAML::BeginSeq;
+    for (const auto& x : *ss) out << x;
+    out << YAML::EndSeq;
+  }
+}
+void emit_params(YAML::Emitter& out, const Params& p) {
+  for (const auto& [k, v] : p.values()) {
+    out << YAML::Key << k << YAML::Value;
+    emit_value(out, v);
+  }
+}
+void emit_model(YAML::Emitter& out, const std::string& type_key, const ModelChoice& m) {
+  out << YAML::BeginMap << YAML::Key << type_key << YAML::Value << m.type;
+  emit_params(out, m.params);
+  out << YAML::EndMap;
+}
+}  // namespace
+
+std::string Case::resolved_yaml() const {
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  out << YAML::Key << "name" << YAML::Value << name;
+  out << YAML::Key << "dimension" << YAML::Value << dim;
+  if (!plugin_files.empty()) {
+    out << YAML::Key << "plugins" << YAML::Value << YAML::BeginSeq;
+    for (const auto& p : plugin_files) out << p;
+    out << YAML::EndSeq;
+  }
+  const std::pair<const char*, const ModelChoice*> singles[] = {
+      {"kernel", &kernel}, {"nnps", &nnps}, {"density", &density},
+      {"smoothing", &smoothing}, {"integrator", &integrator}};
+  for (const auto& [k, m] : singles) {
+    out << YAML::Key << k << YAML::Value;
+    emit_model(out, "type", *m);
+  }
+  out << YAML::Key << "time" << YAML::Value << YAML::BeginMap;
+  emit_params(out, time);
+  out << YAML::EndMap;
+  out << YAML::Key << "materials" << YAML::Value << YAML::BeginMap;
+  for (const auto& m : materials) {
+    out << YAML::Key << m.name << YAML::Value << YAML::BeginMap;
+    out << YAML::Key << "eos" << YAML::Value << m.eos.type;
+    emit_params(out, m.eos.params);
+    emit_params(out, m.props);
+    out << YAML::EndMap;
+  }
+  out << YAML::EndMap;
+  out << YAML::Key << "particles" << YAML::Value << YAML::BeginSeq;
+  for (const auto& r : regions) {
+    out << YAML::BeginMap;
+    emit_params(out, r);
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
+  const std::pair<const char*, const std::vector<ModelChoice>*> lists[] = {
+      {"terms", &terms}, {"boundaries", &boundaries}, {"sources", &sources}};
+  for (const auto& [k, l] : lists) {
+    out << YAML::Key << k << YAML::Value << YAML::BeginSeq;
+    for (const auto& m : *l) emit_model(out, "type", m);
+    out << YAML::EndSeq;
+  }
+  out << YAML::Key << "output" << YAML::Value << YAML::BeginMap;
+  emit_params(out, output);
+  out << YAML::Key << "writers" << YAML::Value << YAML::BeginSeq;
+  for (const auto& w : writers) {
+    out << YAML::BeginMap << YAML::Key << "type" << YAML::Value << w.model.type;
+    out << YAML::Key << "every" << YAML::Value << w.every;
+    if (!w.fields.empty()) {
+      out << YAML::Key << "fields" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+      for (const auto& f : w.fields) out << f;
+      out << YAML::EndSeq;
+    }
+    emit_params(out, w.model.params);
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq << YAML::EndMap;
+  out << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+}  // namespace armando

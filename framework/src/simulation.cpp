@@ -1,0 +1,575 @@
+#include "armando/simulation.hpp"
+
+#include <omp.h>
+#include <spdlog/spdlog.h>
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <sstream>
+
+#include "armando/io/atomic_file.hpp"
+#if __has_include("armando/io/checkpoint.hpp")
+#include "armando/io/checkpoint.hpp"
+#define ARMANDO_HAVE_CHECKPOINT 1
+#endif
+#include "armando/setup.hpp"
+
+namespace armando {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+ModelContext context_for(const Case& c, const ModelChoice& m, const Registry& reg) {
+  ModelContext ctx;
+  ctx.dim = c.dim;
+  ctx.case_dir = c.dir;
+  ctx.owner = m.path;
+  ctx.registry = &reg;
+  return ctx;
+}
+
+template <class Base>
+std::shared_ptr<Base> build(const Case& c, const ModelChoice& m, Registry& reg) {
+  try {
+    return reg.create<Base>(m.type, m.params, context_for(c, m, reg));
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw InputError(m.where, Base::category + std::string(" '") + m.type + "': " + e.what());
+  }
+}
+
+// Per-thread scratch for the pair passes.
+struct Scratch {
+  std::vector<Index> cand;
+  NeighbourBlock block;
+};
+
+}  // namespace
+
+void Simulation::request_stop() { g_stop = true; }
+
+Simulation::Simulation(const Case& c, Registry& reg, const RunOptions& opt)
+    : case_(c), opt_(opt) {
+  kernel_ = build<Kernel>(c, c.kernel, reg);
+  table_ = KernelTable(*kernel_);
+  nnps_ = build<NeighbourSearch>(c, c.nnps, reg);
+  if (c.nnps.params.has("reorder_every")) reorder_every_ = c.nnps.params.integer("reorder_every");
+  density_ = build<DensityScheme>(c, c.density, reg);
+  smoothing_ = build<SmoothingUpdate>(c, c.smoothing, reg);
+  need_rate_for_h_ = smoothing_->needs_density_rate();
+  integrator_ = build<Integrator>(c, c.integrator, reg);
+  for (const auto& m : c.materials) {
+    eos_.push_back(build<Eos>(c, m.eos, reg));
+    eos_raw_.push_back(eos_.back().get());
+  }
+  for (const auto& t : c.terms) terms_.push_back(build<Term>(c, t, reg));
+  for (const auto& b : c.boundaries) boundaries_.push_back(build<Boundary>(c, b, reg));
+  for (const auto& s : c.sources) sources_.push_back(build<Source>(c, s, reg));
+  for (const auto& t : terms_) uses_prepass_ = uses_prepass_ || t->needs_prepass();
+  if (terms_.empty()) spdlog::warn("the case lists no terms: particles feel no force");
+
+  // Output folder: option, then case, then out/<name>.
+  if (!opt.output_dir.empty())
+    out_dir_ = opt.output_dir;
+  else if (!c.output.string("dir").empty())
+    out_dir_ = c.output.string("dir");
+  else
+    out_dir_ = fs::path("out") / c.name;
+  check_writable_dir(out_dir_);
+
+  const Params& tp = c.time;
+  dt_ = tp.real("dt");
+  checkpoint_every_ = c.output.integer("checkpoint_every");
+
+#ifdef ARMANDO_HAVE_CHECKPOINT
+  if (!opt.restart.empty()) {
+    CheckpointState st;
+    ps_ = read_checkpoint(opt.restart, st);
+    if (ps_.dim != c.dim)
+      throw InputError("checkpoint " + opt.restart.string() + " is " + std::to_string(ps_.dim) +
+                       "D but the case is " + std::to_string(c.dim) + "D");
+    step_ = st.step;
+    time_ = st.time;
+    dt_ = st.dt;
+    first_step_ = false;
+    if (st.scalars.count("first_step")) first_step_ = st.scalars.at("first_step") != 0.0;
+    restored_rates_ = st.extra;
+    if (tp.real("dt") > 0) dt_ = tp.real("dt");
+    spdlog::info("restarting from {} at step {}, t = {:.6g} s", opt.restart.string(), step_,
+                 time_);
+  } else
+#endif
+  {
+    ps_ = make_particles(c, eos_);
+    for (auto& b : boundaries_) b->setup(ps_);
+    for (auto& s : sources_) s->initialise(ps_);
+  }
+  ps_.add_field("heating_power", 1, "W/m^3", false, false);
+  integrator_->register_fields(ps_);
+  if (c.materials.size() && ps_.has_field("temperature") == false) {
+    bool any_cv = false;
+    for (const auto& m : c.materials) any_cv = any_cv || m.props.real("specific_heat") > 0;
+    if (any_cv) ps_.add_field("temperature", 1, "K", false, true);
+  }
+  for (std::size_t i = 0; i < ps_.n_real; ++i)
+    if (ps_.material[i] < 0 || static_cast<std::size_t>(ps_.material[i]) >= eos_.size())
+      throw InputError("particle " + std::to_string(ps_.id[i]) + " has material index " +
+                       std::to_string(ps_.material[i]) + " but the case defines " +
+                       std::to_string(eos_.size()) + " materials");
+
+  // time.steps counts from step 0, so a restart continues to the same final step.
+  end_step_ = tp.integer("steps") > 0 ? tp.integer("steps") : -1;
+  if (opt.max_steps >= 0) end_step_ = opt.max_steps;
+  end_time_ = tp.real("end_time");
+
+  RunInfo info;
+  info.output_dir = out_dir_;
+  info.case_name = c.name;
+  info.case_text = c.resolved_yaml();
+  info.materials = c.material_names();
+  for (const auto& w : c.writers) {
+    ActiveWriter aw;
+    aw.writer = build<Writer>(c, w.model, reg);
+    aw.every = w.every;
+    info.fields = w.fields;
+    aw.writer->open(info);
+    writers_.push_back(aw);
+  }
+  rates_.resize(ps_.n_real);
+  // The force condition of the CFL rule reads the last rates: restore them bit for bit.
+  for (int k = 0; k < 3; ++k) {
+    const std::string a = "rates.a" + std::to_string(k);
+    if (restored_rates_.count(a) && restored_rates_[a].size() == ps_.n_real) rates_.a[k] = restored_rates_[a];
+  }
+  restored_rates_.clear();
+}
+
+Simulation::~Simulation() = default;
+
+void Simulation::update_smoothing(double dt) { smoothing_->update(ps_, rates_, dt); }
+
+void Simulation::evaluate(double t, double dt) {
+  ++evaluations_;
+  auto t0 = Clock::now();
+  ps_.clear_ghosts();
+  for (auto& b : boundaries_) b->make_ghosts(ps_);
+  ghost_sum_ += static_cast<double>(ps_.ghosts());
+  phases_.boundaries += seconds_since(t0);
+
+  t0 = Clock::now();
+  if (force_rebuild_ || ps_.ghosts() > 0 || nnps_->needs_rebuild(ps_, step_)) {
+    nnps_->build(ps_, table_.support());
+    force_rebuild_ = false;
+  }
+  phases_.neighbours += seconds_since(t0);
+
+  const std::size_t n_all = ps_.size();
+  const std::size_t n_real = ps_.n_real;
+  rates_.resize(n_real);
+  StepContext ctx{ps_, table_, eos_raw_, case_.dim, t, dt, step_};
+
+  const int nthreads = omp_get_max_threads();
+  std::vector<Scratch> scratch(static_cast<std::size_t>(nthreads));
+
+  // Pass 1: summation density (real particles; ghosts keep the copied density).
+  if (density_->is_summation()) {
+    t0 = Clock::now();
+    std::vector<double> rho_new(n_real);
+#pragma omp parallel
+    {
+      Scratch& s = scratch[static_cast<std::size_t>(omp_get_thread_num())];
+#pragma omp for schedule(static)
+      for (std::size_t i = 0; i < n_real; ++i) {
+        s.cand.clear();
+        nnps_->candidates(ps_, i, s.cand);
+        fill_block(ps_, table_, i, s.cand, s.block);
+        rho_new[i] = density_->summation(i, s.block, ctx);
+      }
+    }
+    for (std::size_t i = 0; i < n_real; ++i) ps_.rho[i] = rho_new[i];
+    phases_.density += seconds_since(t0);
+  }
+
+  // EOS per material, per array (ghosts included: they carry rho, e, material).
+  t0 = Clock::now();
+  by_material_.assign(eos_.size(), {});
+  for (std::size_t i = 0; i < n_all; ++i)
+    by_material_[static_cast<std::size_t>(ps_.material[i])].push_back(static_cast<Index>(i));
+  for (std::size_t mi = 0; mi < eos_.size(); ++mi) {
+    const auto& idx = by_material_[mi];
+    const std::size_t chunk = 4096;
+    const std::size_t nchunks = (idx.size() + chunk - 1) / chunk;
+#pragma omp parallel for schedule(static)
+    for (std::size_t k = 0; k < nchunks; ++k) {
+      const std::size_t b = k * chunk, e = std::min(idx.size(), b + chunk);
+      eos_[mi]->compute(std::span<const Index>(idx.data() + b, e - b), ps_.rho.data(),
+                        ps_.e.data(), ps_.p.data(), ps_.c.data());
+    }
+  }
+  phases_.eos += seconds_since(t0);
+
+  // Sources fill the heating power density before the terms read it.
+  t0 = Clock::now();
+  {
+    auto& q = ps_.field("heating_power").data;
+    std::fill(q.begin(), q.end(), 0.0);
+    for (const auto& s : sources_) s->add_power(ps_, t, std::span<double>(q.data(), n_real));
+  }
+  phases_.sources += seconds_since(t0);
+
+  t0 = Clock::now();
+  for (auto& term : terms_) term->begin(ctx);
+  if (uses_prepass_) {
+#pragma omp parallel
+    {
+      Scratch& s = scratch[static_cast<std::size_t>(omp_get_thread_num())];
+#pragma omp for schedule(static)
+      for (std::size_t i = 0; i < n_all; ++i) {
+        s.cand.clear();
+        nnps_->candidates(ps_, i, s.cand);
+        fill_block(ps_, table_, i, s.cand, s.block);
+        for (auto& term : terms_)
+          if (term->needs_prepass()) term->prepass(i, s.block, ctx);
+      }
+    }
+  }
+
+  // Pass 2: pair terms and the continuity density rate, gathered per particle.
+  const bool rate_density = !density_->is_summation();
+  const DensityScheme* continuity = density_.get();
+  double pairs = 0;
+#pragma omp parallel reduction(+ : pairs)
+  {
+    Scratch& s = scratch[static_cast<std::size_t>(omp_get_thread_num())];
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n_real; ++i) {
+      s.cand.clear();
+      nnps_->candidates(ps_, i, s.cand);
+      fill_block(ps_, table_, i, s.cand, s.block);
+      pairs += static_cast<double>(s.block.n);
+      ParticleRates r;
+      for (const auto& term : terms_)
+        if (term->pairwise()) term->accumulate(i, s.block, ctx, r);
+      if (rate_density) {
+        r.drhodt = continuity->rate(i, s.block, ctx);
+      } else if (need_rate_for_h_) {
+        // dh/dt needs drho/dt even when density comes from summation: continuity estimate.
+        double d = 0;
+        for (std::size_t k = 0; k < s.block.n; ++k) {
+          const Index j = s.block.j[k];
+          d += ps_.m[j] * ((ps_.v[0][i] - ps_.v[0][j]) * s.block.gx[k] +
+                           (ps_.v[1][i] - ps_.v[1][j]) * s.block.gy[k] +
+                           (ps_.v[2][i] - ps_.v[2][j]) * s.block.gz[k]);
+        }
+        r.drhodt = d;
+      }
+      for (int k = 0; k < 3; ++k) {
+        rates_.a[k][i] = r.a[k];
+        rates_.xsph[k][i] = r.xsph[k];
+      }
+      rates_.dedt[i] = r.dedt;
+      rates_.drhodt[i] = r.drhodt;
+    }
+  }
+  pair_count_ += pairs;
+  for (const auto& term : terms_)
+    if (!term->pairwise()) term->apply(ctx, rates_);
+  phases_.forces += seconds_since(t0);
+
+  t0 = Clock::now();
+  for (const auto& b : boundaries_) b->apply(ctx, rates_);
+  // Wall particles keep their place: no acceleration, no XSPH drift.
+  for (std::size_t i = 0; i < n_real; ++i)
+    if (!moves(ps_.kind[i]))
+      for (int k = 0; k < 3; ++k) {
+        rates_.a[k][i] = 0.0;
+        rates_.xsph[k][i] = 0.0;
+      }
+  phases_.boundaries += seconds_since(t0);
+}
+
+double Simulation::choose_dt() {
+  // CFL: Courant condition on sound + flow speed, and the force condition.
+  const double C = case_.time.real("courant"), F = case_.time.real("force_factor");
+  double dt_min = std::numeric_limits<double>::infinity();
+  const std::size_t n = ps_.n_real;
+  const bool have_rates = rates_.a[0].size() == n && !first_step_;
+#pragma omp parallel for reduction(min : dt_min) schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!moves(ps_.kind[i])) continue;
+    const double v = std::sqrt(ps_.v[0][i] * ps_.v[0][i] + ps_.v[1][i] * ps_.v[1][i] +
+                               ps_.v[2][i] * ps_.v[2][i]);
+    const double cs = ps_.c[i] + v;
+    if (cs > 0) dt_min = std::min(dt_min, C * ps_.h[i] / cs);
+    if (have_rates) {
+      const double a = std::sqrt(rates_.a[0][i] * rates_.a[0][i] +
+                                 rates_.a[1][i] * rates_.a[1][i] +
+                                 rates_.a[2][i] * rates_.a[2][i]);
+      if (a > 0) dt_min = std::min(dt_min, F * std::sqrt(ps_.h[i] / a));
+    }
+  }
+  const double fixed = case_.time.real("dt");
+  if (fixed > 0) {
+    if (std::isfinite(dt_min) && fixed > dt_min && !warned_cfl_) {
+      spdlog::warn("time.dt = {:.4g} s exceeds the CFL limit {:.4g} s (courant {}, force factor "
+                   "{}) at step {}; the run may become unstable",
+                   fixed, dt_min, C, F, step_);
+      warned_cfl_ = true;
+    }
+    return fixed;
+  }
+  if (!std::isfinite(dt_min) || dt_min <= 0)
+    throw RunError("cannot choose a time step: no sound speed or velocity sets a CFL limit "
+                   "(give time.dt)");
+  if (end_time_ > 0 && time_ + dt_min > end_time_) dt_min = std::max(end_time_ - time_, 1e-300);
+  return dt_min;
+}
+
+void Simulation::check_state() const {
+  const std::size_t n = ps_.n_real;
+  for (std::size_t i = 0; i < n; ++i) {
+    const char* bad = nullptr;
+    double val = 0;
+    if (!std::isfinite(ps_.rho[i]) || ps_.rho[i] <= 0) {
+      bad = "rho";
+      val = ps_.rho[i];
+    } else if (!std::isfinite(ps_.e[i])) {
+      bad = "e";
+      val = ps_.e[i];
+    } else if (!std::isfinite(ps_.p[i])) {
+      bad = "p";
+      val = ps_.p[i];
+    } else if (!std::isfinite(ps_.h[i]) || ps_.h[i] <= 0) {
+      bad = "h";
+      val = ps_.h[i];
+    }
+    for (int k = 0; k < 3 && !bad; ++k) {
+      if (!std::isfinite(ps_.x[k][i])) {
+        bad = k == 0 ? "x" : k == 1 ? "y" : "z";
+        val = ps_.x[k][i];
+      } else if (!std::isfinite(ps_.v[k][i])) {
+        bad = k == 0 ? "vx" : k == 1 ? "vy" : "vz";
+        val = ps_.v[k][i];
+      }
+    }
+    if (!bad && moves(ps_.kind[i])) {
+      // A particle that crossed more than its smoothing length in one step has left the
+      // stability region of any explicit scheme: stop with the figures, not with garbage.
+      const double v = std::sqrt(ps_.v[0][i] * ps_.v[0][i] + ps_.v[1][i] * ps_.v[1][i] +
+                                 ps_.v[2][i] * ps_.v[2][i]);
+      if (v * dt_ > ps_.h[i]) {
+        std::ostringstream o;
+        o << "step " << step_ << " (t = " << time_ << " s): CFL violation: particle " << ps_.id[i]
+          << " moves " << v * dt_ << " m in one step (|v| = " << v << " m/s, dt = " << dt_
+          << " s), more than its smoothing length h = " << ps_.h[i]
+          << " m; reduce time.dt (or set time.dt: 0 for the CFL rule)";
+        throw RunError(o.str());
+      }
+    }
+    if (bad) {
+      std::ostringstream o;
+      o << "step " << step_ << " (t = " << time_ << " s): particle " << ps_.id[i]
+        << " has " << bad << " = " << val
+        << (std::string(bad) == "rho" && std::isfinite(val) ? " (density must stay positive)" : "")
+        << "; the run is unstable — try a smaller time.dt (CFL) or more artificial viscosity";
+      throw RunError(o.str());
+    }
+  }
+}
+
+void Simulation::maybe_reorder() {
+  if (reorder_every_ <= 0 || step_ % reorder_every_ != 0) return;
+  ps_.clear_ghosts();
+  const std::vector<Index> perm = nnps_->locality_order(ps_);
+  if (perm.size() != ps_.n_real) return;
+  ps_.permute(perm);
+  force_rebuild_ = true;
+}
+
+void Simulation::advance() {
+  auto t0 = Clock::now();
+  maybe_reorder();
+  phases_.neighbours += seconds_since(t0);
+  if (first_step_ && case_.time.real("dt") <= 0) {
+    // The CFL rule needs sound speeds: evaluate the EOS once on the initial state.
+    evaluate(time_, 0.0);
+  }
+  dt_ = choose_dt();
+  const PhaseTimes before = phases_;
+  t0 = Clock::now();
+  integrator_->step(*this, time_, dt_, first_step_);
+  const double total = seconds_since(t0);
+  const double inner = (phases_.neighbours - before.neighbours) + (phases_.density - before.density) +
+                       (phases_.eos - before.eos) + (phases_.forces - before.forces) +
+                       (phases_.boundaries - before.boundaries) + (phases_.sources - before.sources);
+  phases_.integration += std::max(0.0, total - inner);
+  first_step_ = false;
+  ++step_;
+  time_ += dt_;
+  ps_.clear_ghosts();
+  check_state();
+}
+
+Simulation::Totals Simulation::totals() const {
+  Totals t;
+  for (std::size_t i = 0; i < ps_.n_real; ++i) {
+    const double m = ps_.m[i];
+    t.mass += m;
+    double v2 = 0;
+    for (int k = 0; k < 3; ++k) {
+      t.momentum[k] += m * ps_.v[k][i];
+      v2 += ps_.v[k][i] * ps_.v[k][i];
+    }
+    t.kinetic += 0.5 * m * v2;
+    t.internal += m * ps_.e[i];
+  }
+  return t;
+}
+
+void Simulation::write_checkpoint(const fs::path& file) const {
+#ifdef ARMANDO_HAVE_CHECKPOINT
+  CheckpointState st;
+  st.step = step_;
+  st.time = time_;
+  st.dt = dt_;
+  st.case_text = case_.resolved_yaml();
+  st.scalars["first_step"] = first_step_ ? 1.0 : 0.0;
+  for (int k = 0; k < 3; ++k) st.extra["rates.a" + std::to_string(k)] = rates_.a[k];
+  ParticleSet copy = ps_;
+  copy.clear_ghosts();
+  armando::write_checkpoint(file, copy, st);
+#else
+  (void)file;
+#endif
+}
+
+void Simulation::write_outputs(bool final_frame) {
+  auto t0 = Clock::now();
+  if (ps_.has_field("temperature")) {
+    auto& T = ps_.field("temperature").data;
+    for (std::size_t i = 0; i < ps_.n_real; ++i) {
+      const double cv = case_.materials[static_cast<std::size_t>(ps_.material[i])].props.real(
+          "specific_heat");
+      T[i] = cv > 0 ? ps_.e[i] / cv : 0.0;
+    }
+  }
+  for (auto& w : writers_)
+    if (step_ % w.every == 0 || final_frame) w.writer->write(Frame{ps_, step_, time_});
+  phases_.output += seconds_since(t0);
+}
+
+RunSummary Simulation::run() {
+  const auto t_start = Clock::now();
+  const long print_every_cfg = case_.time.integer("print_every");
+  const long planned = end_step_ >= 0 ? end_step_ - step_ : 0;
+  const long print_every = print_every_cfg > 0 ? print_every_cfg
+                                               : std::max<long>(1, planned > 0 ? planned / 20 : 100);
+  const bool tty = isatty(fileno(stderr)) != 0 && !opt_.quiet;
+  const long first = step_;
+  const bool write_ckpt = case_.output.boolean("checkpoint");
+
+  if (opt_.restart.empty()) write_outputs(false);
+  auto finished = [&] {
+    if (end_step_ >= 0) return step_ >= end_step_;
+    return time_ >= end_time_ * (1 - 1e-12);
+  };
+  while (!finished()) {
+    advance();
+    const bool last = finished();
+    // Writers at their own intervals; the final frame is written once, at the end.
+    if (!last) write_outputs(false);
+    if (write_ckpt && checkpoint_every_ > 0 && step_ % checkpoint_every_ == 0 && !last) {
+      const auto t0 = Clock::now();
+      char name[64];
+      std::snprintf(name, sizeof name, "checkpoint_%06ld.h5", step_);
+      write_checkpoint(out_dir_ / name);
+      // A restart rebuilds the neighbour structure; the uninterrupted run does the same
+      // here so that both visit neighbours in the same order (bit-for-bit restarts).
+      force_rebuild_ = true;
+      phases_.output += seconds_since(t0);
+    }
+    const double elapsed = seconds_since(t_start);
+    const long done = step_ - first;
+    if (step_ % print_every == 0 || last) {
+      double eta = 0;
+      if (end_step_ >= 0 && done > 0) eta = elapsed / static_cast<double>(done) * static_cast<double>(end_step_ - step_);
+      else if (end_time_ > 0 && time_ > 0) eta = elapsed * (end_time_ - time_) / std::max(1e-300, time_);
+      if (tty) {
+        std::fprintf(stderr, "\rstep %8ld  t = %.6e s  dt = %.3e s  ETA %7.1f s   ", step_, time_,
+                     dt_, eta);
+        if (last) std::fprintf(stderr, "\n");
+        std::fflush(stderr);
+      } else if (!opt_.quiet) {
+        spdlog::info("step {} t = {:.6e} s dt = {:.3e} s ETA {:.1f} s", step_, time_, dt_, eta);
+      }
+    }
+    if (g_stop) {
+      spdlog::warn("stop requested: writing a checkpoint at step {}", step_);
+      break;
+    }
+  }
+  write_outputs(true);
+  for (auto& w : writers_) w.writer->close();
+  if (write_ckpt) {
+    char name[64];
+    std::snprintf(name, sizeof name, "checkpoint_%06ld.h5", step_);
+    write_checkpoint(out_dir_ / name);
+  }
+
+  RunSummary s;
+  s.particles = ps_.n_real;
+  s.steps = step_ - first;
+  s.wall_s = seconds_since(t_start);
+  s.ghosts = evaluations_ ? static_cast<std::size_t>(ghost_sum_ / static_cast<double>(evaluations_)) : 0;
+  s.particle_steps_per_s =
+      s.wall_s > 0 ? static_cast<double>(s.particles) * static_cast<double>(s.steps) / s.wall_s : 0;
+  s.mean_neighbours = evaluations_ && s.particles
+                          ? pair_count_ / static_cast<double>(evaluations_) / static_cast<double>(s.particles)
+                          : 0;
+  const double pair_time = phases_.forces + phases_.density;
+  s.pairs_per_s = pair_time > 0 ? pair_count_ / s.wall_s : 0;
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  s.peak_rss_bytes = ru.ru_maxrss * 1024L;
+  s.final_time = time_;
+  s.phases = phases_;
+  if (g_stop) throw RunError("stopped by signal at step " + std::to_string(step_) +
+                             " (checkpoint written; continue with --restart)");
+  return s;
+}
+
+std::string RunSummary::to_json() const {
+  std::ostringstream o;
+  o.precision(10);
+  o << "{\n"
+    << "  \"particles\": " << particles << ",\n"
+    << "  \"ghosts\": " << ghosts << ",\n"
+    << "  \"steps\": " << steps << ",\n"
+    << "  \"wall_s\": " << wall_s << ",\n"
+    << "  \"particle_steps_per_s\": " << particle_steps_per_s << ",\n"
+    << "  \"mean_neighbours\": " << mean_neighbours << ",\n"
+    << "  \"pairs_per_s\": " << pairs_per_s << ",\n"
+    << "  \"peak_rss_bytes\": " << peak_rss_bytes << ",\n"
+    << "  \"final_time\": " << final_time << ",\n"
+    << "  \"phases\": {\"neighbours\": " << phases.neighbours << ", \"density\": " << phases.density
+    << ", \"eos\": " << phases.eos << ", \"forces\": " << phases.forces
+    << ", \"integration\": " << phases.integration << ", \"boundaries\": " << phases.boundaries
+    << ", \"sources\": " << phases.sources << ", \"output\": " << phases.output << "}\n"
+    << "}\n";
+  return o.str();
+}
+
+}  // namespace armando

@@ -1,0 +1,3 @@
+#include "armando/registry.hpp"
+
+ARMANDO_PLUGIN_LIBRARY()
