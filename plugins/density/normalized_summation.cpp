@@ -1,0 +1,39 @@
+// Normalised summation density (Randles & Libersky 1996; Liu & Liu 2003 eq. 4.28):
+//   rho_i = sum_j m_j W_ij / sum_j (m_j/rho_j) W_ij,  self term (j = i, W(0, h_i)) in both.
+// The denominator is the kernel's discrete partition of unity, so a uniform density is
+// reproduced exactly whatever the particle arrangement, free surfaces included. rho_j are
+// the densities of the state being evaluated (the previous estimate).
+#include "armando/density.hpp"
+
+namespace armando {
+namespace {
+
+class NormalizedSummationDensity final : public DensityScheme {
+ public:
+  static std::vector<ParamSpec> parameters() { return {}; }
+  NormalizedSummationDensity(const Params&, const ModelContext&) {}
+
+  bool is_summation() const override { return true; }
+
+  double summation(std::size_t i, const NeighbourBlock& b, const StepContext& ctx) const override {
+    const double* m = ctx.ps.m.data();
+    const double* rho = ctx.ps.rho.data();
+    double g = 0.0;
+    const double w0 = ctx.kernel.eval(0.0, ctx.ps.h[i], g);
+    double num = m[i] * w0;
+    double den = m[i] / rho[i] * w0;
+    for (std::size_t k = 0; k < b.n; ++k) {
+      const Index j = b.j[k];
+      num += m[j] * b.w[k];
+      den += m[j] / rho[j] * b.w[k];
+    }
+    return num / den;
+  }
+};
+
+}  // namespace
+}  // namespace armando
+
+ARMANDO_REGISTER(armando::NormalizedSummationDensity, "normalized_summation",
+                 "Randles-Libersky normalised summation, exact for uniform density up to free "
+                 "surfaces (DENS_METHOD 2)")

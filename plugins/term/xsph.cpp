@@ -1,0 +1,47 @@
+// XSPH velocity correction (Monaghan 1989; Liu & Liu 2003 eq. 4.89):
+//   xsph_i = epsilon sum_j (m_j / rho_ij) (v_j - v_i) W_ij,   rho_ij = (rho_i + rho_j)/2.
+// The integrator moves particles with v + xsph; v itself is unchanged. The pair sum is
+// antisymmetric, so sum_i m_i xsph_i = 0 (the correction moves no net mass).
+#include "armando/term.hpp"
+
+namespace armando {
+namespace {
+
+class XsphTerm final : public Term {
+ public:
+  static std::vector<ParamSpec> parameters() {
+    return {ParamSpec::real("epsilon", "", "weight of the neighbour-averaged velocity")
+                .def(0.5)
+                .range(0.0, 1.0)};
+  }
+  XsphTerm(const Params& p, const ModelContext&) : epsilon_(p.real("epsilon")) {}
+
+  void accumulate(std::size_t i, const NeighbourBlock& b, const StepContext& ctx,
+                  ParticleRates& r) const override {
+    const ParticleSet& ps = ctx.ps;
+    const auto& v = ps.v;
+    const double* m = ps.m.data();
+    const double* rho = ps.rho.data();
+    const double vxi = v[0][i], vyi = v[1][i], vzi = v[2][i], rhoi = rho[i];
+    double sx = 0.0, sy = 0.0, sz = 0.0;
+    for (std::size_t k = 0; k < b.n; ++k) {
+      const Index j = b.j[k];
+      const double f = 2.0 * m[j] * b.w[k] / (rhoi + rho[j]);
+      sx += f * (v[0][j] - vxi);
+      sy += f * (v[1][j] - vyi);
+      sz += f * (v[2][j] - vzi);
+    }
+    r.xsph[0] += epsilon_ * sx;
+    r.xsph[1] += epsilon_ * sy;
+    r.xsph[2] += epsilon_ * sz;
+  }
+
+ private:
+  double epsilon_;
+};
+
+}  // namespace
+}  // namespace armando
+
+ARMANDO_REGISTER(armando::XsphTerm, "xsph",
+                 "Monaghan's XSPH: particles move with the neighbour-averaged velocity (AVG_VEL)")
