@@ -15,7 +15,7 @@ class IdealGasEos final : public eos_support::PointwiseEos<IdealGasEos> {
   static constexpr const char* config_name = "ideal_gas";
 
   static std::vector<ParamSpec> parameters() {
-    ParamSpec gamma = ParamSpec::real("gamma", "", "ratio of specific heats cp/cv (> 1)").def(1.4);
+    ParamSpec gamma = ParamSpec::real("gamma", "", "ratio of specific heats cp/cv").def(1.4);
     gamma.min = 1.0;
     gamma.min_exclusive = true;
     return {std::move(gamma),

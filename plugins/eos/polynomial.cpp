@@ -1,9 +1,10 @@
 // Mie-Grueneisen polynomial EOS (the Autodyn "polynomial" form), mu = rho/rho0 - 1:
 //   mu >= 0: p = a1 mu + a2 mu^2 + a3 mu^3 + (b0 + b1 mu) rho0 e
 //   mu <  0: p = t1 mu + t2 mu^2 + b0 rho0 e
-// The tension branch takes t1 = a1 when the case leaves t1 out (Autodyn's convention, so that
-// the bulk modulus does not jump at mu = 0); t2 defaults to 0. With only a1 = rho0 c0^2 this is
-// the linear weakly-compressible EOS of the dam break. p is continuous at mu = 0 for any
+// t1 = 0, the default, means t1 = a1 (Autodyn's convention: left out, the tension branch has
+// the compression bulk modulus, so the slope does not jump at mu = 0; a zero default rather
+// than "none" keeps `check --print` output re-readable); t2 defaults to 0. With only a1 = rho0 c0^2
+// this is the linear weakly-compressible EOS of the dam break. p is continuous at mu = 0 for any
 // coefficients; its slope is continuous when t1 = a1 and b1 e = 0.
 #include <cmath>
 
@@ -23,8 +24,7 @@ class PolynomialEos final : public eos_support::PointwiseEos<PolynomialEos> {
             ParamSpec::real("a3", "Pa", "cubic coefficient in compression").def(0.0),
             ParamSpec::real("b0", "", "energy coefficient (Grueneisen gamma at rho0)").def(0.0),
             ParamSpec::real("b1", "", "energy coefficient, linear in mu (compression)").def(0.0),
-            ParamSpec::real("t1", "Pa", "linear coefficient in tension; a1 when left out")
-                .def(std::nan("")),
+            ParamSpec::real("t1", "Pa", "linear coefficient in tension; 0 means a1").def(0.0),
             ParamSpec::real("t2", "Pa", "quadratic coefficient in tension").def(0.0),
             eos_support::min_pressure_spec(),
             eos_support::viscosity_spec()};
@@ -37,7 +37,7 @@ class PolynomialEos final : public eos_support::PointwiseEos<PolynomialEos> {
         a3_(p.real("a3")),
         b0_(p.real("b0")),
         b1_(p.real("b1")),
-        t1_(p.given("t1") ? p.real("t1") : p.real("a1")),
+        t1_(p.real("t1") != 0.0 ? p.real("t1") : p.real("a1")),
         t2_(p.real("t2")) {}
 
   bool raw_state(double rho, double e, double& p, double& c2) const {

@@ -1,4 +1,5 @@
-// PUFF EOS (as in Autodyn's PUFF model), mu = rho/rho0 - 1, eta = rho/rho0:
+// PUFF EOS, the three-region form of hydrocodes such as Autodyn (mu = rho/rho0 - 1,
+// eta = rho/rho0):
 //   compression     mu >= 0:          p = (a1 mu + a2 mu^2 + a3 mu^3)(1 - Gamma mu/2) + Gamma rho e
 //   cold expansion  mu < 0, e <  es:  p = (t1 mu + t2 mu^2)(1 - Gamma mu/2) + Gamma rho e
 //   hot expansion   mu < 0, e >= es:  p = rho [h0 + (gamma0 - h0) sqrt(eta)]
@@ -7,7 +8,8 @@
 // (1 - Gamma mu/2) factor is exactly the Mie-Grueneisen shift from the Hugoniot
 // a1 mu + a2 mu^2 + a3 mu^3), and N = a1 / (gamma0 rho0 es) constant, the value that makes the
 // hot branch's zero-energy curve start with bulk modulus a1 at eta = 1. The hot branch's
-// Grueneisen gamma goes from gamma0 at rho0 to h0 at vanishing density. t1 defaults to a1.
+// Grueneisen gamma goes from gamma0 at rho0 to h0 at vanishing density. t1 = 0 (the
+// default) means t1 = a1, as in the polynomial EOS.
 //
 // Continuity: p is continuous across mu = 0 for every e (all three branches give
 // gamma0 rho0 e there). Across e = es at mu < 0 the published model itself jumps; the jump
@@ -34,8 +36,7 @@ class PuffEos final : public eos_support::PointwiseEos<PuffEos> {
         ParamSpec::real("h0", "", "Grueneisen gamma of the hot expanded state as rho -> 0")
             .at_least(0.0),
         ParamSpec::real("es", "J/kg", "specific sublimation energy").positive(),
-        ParamSpec::real("t1", "Pa", "linear coefficient in cold expansion; a1 when left out")
-            .def(std::nan("")),
+        ParamSpec::real("t1", "Pa", "linear coefficient in cold expansion; 0 means a1").def(0.0),
         ParamSpec::real("t2", "Pa", "quadratic coefficient in cold expansion").def(0.0),
         eos_support::min_pressure_spec(),
         eos_support::viscosity_spec()};
@@ -49,7 +50,7 @@ class PuffEos final : public eos_support::PointwiseEos<PuffEos> {
         gamma0_(p.real("gamma0")),
         h0_(p.real("h0")),
         es_(p.real("es")),
-        t1_(p.given("t1") ? p.real("t1") : a1_),
+        t1_(p.real("t1") != 0.0 ? p.real("t1") : a1_),
         t2_(p.real("t2")),
         n_(a1_ / (gamma0_ * rho0_ * es_)) {}
 

@@ -129,9 +129,11 @@ TEST(PolynomialEos, TensionBranchDefaultsToA1) {
   const auto left_out = make_eos("polynomial", "{rho0: 1000, a1: 2.2e9, b0: 0.5}");
   const double mu = -0.002, e = 300.0;
   EXPECT_NEAR(pressure(*left_out, 998.0, e), 2.2e9 * mu + 0.5 * 1000.0 * e, 1e-6);
-  // Given explicitly, even as zero, t1 is what the case says.
+  // Zero (the default, written out by `check --print`) means a1 too; any other value is used.
   const auto zero = make_eos("polynomial", "{rho0: 1000, a1: 2.2e9, b0: 0.5, t1: 0}");
-  EXPECT_NEAR(pressure(*zero, 998.0, e), 0.5 * 1000.0 * e, 1e-9);
+  EXPECT_NEAR(pressure(*zero, 998.0, e), 2.2e9 * mu + 0.5 * 1000.0 * e, 1e-6);
+  const auto own = make_eos("polynomial", "{rho0: 1000, a1: 2.2e9, b0: 0.5, t1: 1.0e9}");
+  EXPECT_NEAR(pressure(*own, 998.0, e), 1.0e9 * mu + 0.5 * 1000.0 * e, 1e-6);
 }
 
 TEST(PolynomialEos, ContinuousAtReferenceDensity) {
