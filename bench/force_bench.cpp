@@ -4,13 +4,15 @@
 //   OMP_NUM_THREADS=1 build/bench/force_bench --benchmark_repetitions=5
 //       --benchmark_report_aggregates_only=true
 //
-// The pair loop is written here (symmetric pressure form p_i/rho_i^2 + p_j/rho_j^2 and
-// Monaghan's viscosity, alpha = 1, beta = 2); the term plugins are not used, so this
-// measures the loop shape, not a particular plugin.
+// Two versions of the same physics: the registry's `pressure` and `artificial_viscosity`
+// terms (one virtual call per particle and term, as the simulation runs them), and the
+// same pair loop written inline here (symmetric form p_i/rho_i^2 + p_j/rho_j^2, Monaghan's
+// viscosity alpha = 1, beta = 2), which shows what the plugin boundary costs.
 #include <benchmark/benchmark.h>
 #include <omp.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <random>
@@ -19,6 +21,8 @@
 
 #include "armando/neighbours.hpp"
 #include "armando/plugin_loader.hpp"
+#include "armando/step_context.hpp"
+#include "armando/term.hpp"
 
 namespace {
 
@@ -108,21 +112,59 @@ inline void pressure_and_viscosity(const ParticleSet& ps, std::size_t i,
   out.dedt[i] = de;
 }
 
-// Args: lattice side, 100 h/dx.
-void BM_ForcePass(benchmark::State& state) {
-  const ParticleSet ps = mercury_lattice(int(state.range(0)), state.range(1) / 100.0);
+std::shared_ptr<armando::NeighbourSearch> make_grid() {
   armando::Registry& r = armando::global_registry();
   const auto& e = r.find("nnps", "linked_list");
-  auto grid = r.create<armando::NeighbourSearch>(
+  return r.create<armando::NeighbourSearch>(
       "linked_list",
       armando::Params::from_yaml(YAML::Load("{}"), e.params, "bench", "nnps 'linked_list'"),
       armando::ModelContext{});
+}
+
+std::shared_ptr<armando::Term> make_term(const std::string& name) {
+  armando::Registry& r = armando::global_registry();
+  const auto& e = r.find("term", name);
+  armando::ModelContext ctx;
+  ctx.dim = 3;
+  std::string what = "term '";  // built stepwise: GCC 12 warns falsely on "lit" + string
+  what += name;
+  what += "'";
+  return r.create<armando::Term>(
+      name, armando::Params::from_yaml(YAML::Load("{}"), e.params, "bench", what), ctx);
+}
+
+void report(benchmark::State& state, const ParticleSet& ps, const Rates& rates, long pairs) {
+  // Momentum check: the symmetric form conserves it, so the summed force must vanish.
+  double fx = 0.0, fmax = 0.0;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    fx += ps.m[i] * rates.ax[i];
+    fmax = std::max(fmax, std::abs(ps.m[i] * rates.ax[i]));
+  }
+  const double n = double(ps.size());
+  state.counters["pairs_per_s"] =
+      benchmark::Counter(double(pairs), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["particles_per_s"] =
+      benchmark::Counter(n, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["neighbours"] = double(pairs) / n;
+  state.counters["net_force_rel"] = std::abs(fx) / (fmax * n);
+  state.counters["threads"] = omp_get_max_threads();
+}
+
+Rates zero_rates(std::size_t n) {
+  Rates rates;
+  for (auto* v : {&rates.ax, &rates.ay, &rates.az, &rates.dedt}) v->assign(n, 0.0);
+  return rates;
+}
+
+// Args: lattice side, 100 h/dx.
+void BM_ForcePassInline(benchmark::State& state) {
+  const ParticleSet ps = mercury_lattice(int(state.range(0)), state.range(1) / 100.0);
+  auto grid = make_grid();
   grid->build(ps, 2.0);
   const CubicSpline3 kernel;
   const armando::KernelTable kt(kernel);
   const long n = long(ps.size());
-  Rates rates;
-  for (auto* v : {&rates.ax, &rates.ay, &rates.az, &rates.dedt}) v->assign(ps.size(), 0.0);
+  Rates rates = zero_rates(ps.size());
   long pairs = 0;
   for (auto _ : state) {
     pairs = 0;
@@ -144,22 +186,58 @@ void BM_ForcePass(benchmark::State& state) {
     benchmark::DoNotOptimize(rates.ax.data());
     benchmark::ClobberMemory();
   }
-  // Momentum check: the symmetric form conserves it, so the summed force must vanish.
-  double fx = 0.0, fmax = 0.0;
-  for (std::size_t i = 0; i < ps.size(); ++i) {
-    fx += ps.m[i] * rates.ax[i];
-    fmax = std::max(fmax, std::abs(ps.m[i] * rates.ax[i]));
-  }
-  state.counters["pairs_per_s"] =
-      benchmark::Counter(double(pairs), benchmark::Counter::kIsIterationInvariantRate);
-  state.counters["particles_per_s"] =
-      benchmark::Counter(double(n), benchmark::Counter::kIsIterationInvariantRate);
-  state.counters["neighbours"] = double(pairs) / double(n);
-  state.counters["net_force_rel"] = std::abs(fx) / (fmax * double(n));
-  state.counters["threads"] = omp_get_max_threads();
+  report(state, ps, rates, pairs);
 }
 
-BENCHMARK(BM_ForcePass)
+// The registry's pressure and artificial_viscosity terms with their default parameters.
+void BM_ForcePassPlugins(benchmark::State& state) {
+  const ParticleSet ps = mercury_lattice(int(state.range(0)), state.range(1) / 100.0);
+  auto grid = make_grid();
+  grid->build(ps, 2.0);
+  const CubicSpline3 kernel;
+  const armando::KernelTable kt(kernel);
+  const std::vector<std::shared_ptr<armando::Term>> terms = {make_term("pressure"),
+                                                             make_term("artificial_viscosity")};
+  const std::vector<const armando::Eos*> eos;
+  const armando::StepContext ctx{ps, kt, eos, 3, 0.0, 1e-7, 0};
+  const long n = long(ps.size());
+  Rates rates = zero_rates(ps.size());
+  long pairs = 0;
+  for (auto _ : state) {
+    for (const auto& t : terms) t->begin(ctx);
+    pairs = 0;
+#pragma omp parallel reduction(+ : pairs)
+    {
+      std::vector<Index> cand;
+      armando::NeighbourBlock block;
+      cand.reserve(1024);
+      block.reserve(512);
+#pragma omp for schedule(dynamic, 256)
+      for (long i = 0; i < n; ++i) {
+        cand.clear();
+        grid->candidates(ps, std::size_t(i), cand);
+        armando::fill_block(ps, kt, std::size_t(i), cand, block);
+        armando::ParticleRates r;
+        for (const auto& t : terms) t->accumulate(std::size_t(i), block, ctx, r);
+        rates.ax[std::size_t(i)] = r.a[0];
+        rates.ay[std::size_t(i)] = r.a[1];
+        rates.az[std::size_t(i)] = r.a[2];
+        rates.dedt[std::size_t(i)] = r.dedt;
+        pairs += long(block.n);
+      }
+    }
+    benchmark::DoNotOptimize(rates.ax.data());
+    benchmark::ClobberMemory();
+  }
+  report(state, ps, rates, pairs);
+}
+
+BENCHMARK(BM_ForcePassInline)
+    ->ArgNames({"side", "h100"})
+    ->ArgsProduct({{46}, {120, 201}})
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime();
+BENCHMARK(BM_ForcePassPlugins)
     ->ArgNames({"side", "h100"})
     ->ArgsProduct({{46}, {120, 201}})
     ->Unit(benchmark::kMillisecond)
