@@ -62,8 +62,11 @@ void rename_over(const fs::path& from, const fs::path& to) {
 }  // namespace
 
 fs::path temporary_path_for(const fs::path& final_path) {
-  const std::string name = "." + final_path.filename().string() + ".tmp." +
-                           std::to_string(static_cast<long>(::getpid()));
+  // Appended piece by piece: GCC 12 warns (-Wrestrict, a false positive) on "." + s + ...
+  std::string name(1, '.');
+  name += final_path.filename().string();
+  name += ".tmp.";
+  name += std::to_string(static_cast<long>(::getpid()));
   return final_path.parent_path() / name;
 }
 
