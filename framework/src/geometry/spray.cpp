@@ -36,6 +36,9 @@ SprayResult spray(const Mesh& mesh, const SprayOptions& options) {
       make_lattice(st.bbox, options.dx, options.offset, st.dim, options.max_lattice_points);
   const InsidePoints inside = lattice_points_inside(mesh, lattice);
   st.particles = inside.index.size();
+  if (st.particles == 0)
+    r.warnings.push_back("no lattice point falls inside the mesh: dx = " +
+                         std::to_string(options.dx) + " is too coarse for it (or check --scale)");
   st.overlap_points = inside.duplicates;
   if (inside.duplicates)
     r.warnings.push_back(
