@@ -319,7 +319,9 @@ std::vector<std::string> read_attr_strings(hid_t obj, const std::string& name, c
   std::vector<std::string> out;
   if (n <= 0) return out;
   if (H5Tis_variable_str(ft) > 0) {
+    // Read in the file's character set: HDF5 will not convert ASCII <-> UTF-8.
     Handle t(string_type());
+    H5Tset_cset(t, H5Tget_cset(ft));
     std::vector<char*> ptrs(static_cast<std::size_t>(n), nullptr);
     c.check(H5Aread(a, t, ptrs.data()), ("cannot read attribute '" + name + "'").c_str());
     for (char* p : ptrs) out.emplace_back(p ? p : "");
