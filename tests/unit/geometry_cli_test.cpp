@@ -15,6 +15,14 @@ struct SprayRun {
   std::string out, err;
 };
 
+// 'path', for the shell.
+std::string quoted(const std::filesystem::path& p) {
+  std::string s = "'";
+  s += p.string();
+  s += "'";
+  return s;
+}
+
 SprayRun run_spray(const std::string& args) {
   const auto dir = geomtest::scratch();
   const auto out = dir / "stdout.txt", err = dir / "stderr.txt";
@@ -29,7 +37,7 @@ TEST(GeometryCli, SpraysACubeAndWritesTheParticleFile) {
   const auto h5 = geomtest::scratch() / "cube.h5";
   const auto mesh = geomtest::fixture_dir() / "unit_cube_free.bdf";
   const SprayRun fine =
-      run_spray("'" + mesh.string() + "' --dx 0.01 --scale 0.1 --rho0 1354 " +
+      run_spray(quoted(mesh) + " --dx 0.01 --scale 0.1 --rho0 1354 " +
                 "--material mercury --surfaces all -o '" + h5.string() + "' --json");
   ASSERT_EQ(fine.code, 0) << fine.err;
   const YAML::Node k = YAML::Load(fine.out);
@@ -60,22 +68,22 @@ TEST(GeometryCli, SpraysACubeAndWritesTheParticleFile) {
 
 TEST(GeometryCli, BadInputExitsWithCode2AndNamesTheLine) {
   const auto bad = geomtest::data_dir() / "bad/missing_grid.bdf";
-  const SprayRun r = run_spray("'" + bad.string() + "' --dx 0.1 -o '" +
-                               (geomtest::scratch() / "x.h5").string() + "'");
+  const SprayRun r =
+      run_spray(quoted(bad) + " --dx 0.1 -o '" + (geomtest::scratch() / "x.h5").string() + "'");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("missing_grid.bdf:7: CTETRA 2 names GRID 99"), std::string::npos) << r.err;
   EXPECT_EQ(run_spray("--dx 0.1 -o x.h5").code, 2);
   const auto cube = geomtest::fixture_dir() / "unit_cube_free.bdf";
-  const SprayRun typo = run_spray("'" + cube.string() + "' --dz 0.1 -o x.h5");
+  const SprayRun typo = run_spray(quoted(cube) + " --dz 0.1 -o x.h5");
   EXPECT_EQ(typo.code, 2);
   EXPECT_NE(typo.err.find("did you mean '--dx'"), std::string::npos) << typo.err;
-  EXPECT_EQ(run_spray("'" + cube.string() + "' --dx 0.1 --offset middle -o x.h5").code, 2);
-  EXPECT_EQ(run_spray("'" + cube.string() + "' --dx 0.1 --surfaces 1,x -o x.h5").code, 2);
+  EXPECT_EQ(run_spray(quoted(cube) + " --dx 0.1 --offset middle -o x.h5").code, 2);
+  EXPECT_EQ(run_spray(quoted(cube) + " --dx 0.1 --surfaces 1,x -o x.h5").code, 2);
 }
 
 TEST(GeometryCli, HumanSummaryWithoutJson) {
   const auto disc = geomtest::fixture_dir() / "disc_r1_free.bdf";
-  const SprayRun r = run_spray("'" + disc.string() + "' --dx 0.05 --offset node -o '" +
+  const SprayRun r = run_spray(quoted(disc) + " --dx 0.05 --offset node -o '" +
                                (geomtest::scratch() / "disc.h5").string() + "'");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("2D"), std::string::npos) << r.out;

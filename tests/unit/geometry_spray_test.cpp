@@ -132,7 +132,7 @@ TEST(GeometrySpray, InvertedTetsAreStillFilled) {
     auto n = m.tets[e];
     if (e % 2) std::swap(n[0], n[1]);
     t += "CTETRA," + std::to_string(e + 1) + ",1";
-    for (auto k : n) t += "," + std::to_string(m.node_id[k]);
+    for (auto k : n) (t += ",") += std::to_string(m.node_id[k]);
     t += "\n";
   }
   const Mesh inverted = parse_nastran(t, "inverted.bdf");
@@ -243,8 +243,7 @@ TEST(GeometrySpray, SurfaceCardsAreOrientedOutward) {
     ASSERT_GT(r.stats.virtual_particles, 0u);
     for (std::size_t i = r.stats.particles; i < r.particles.size(); ++i) {
       const Vec3 n = normal(r.particles, i);
-      if (id == 5) EXPECT_NEAR(n[0], -1.0, 1e-12);
-      if (id == 6) EXPECT_NEAR(n[2], -1.0, 1e-12);
+      EXPECT_NEAR(id == 5 ? n[0] : n[2], -1.0, 1e-12);
     }
   }
   SprayOptions o = options(0.1);
