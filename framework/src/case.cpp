@@ -104,7 +104,7 @@ namespace {
 SourceLocation loc(const YAML::Node& n, const fs::path& file) {
   SourceLocation l;
   l.file = file.string();
-  if (n && !n.Mark().is_null()) {
+  if (n.IsDefined() && !n.Mark().is_null()) {
     l.line = n.Mark().line + 1;
     l.column = n.Mark().column + 1;
   }

@@ -152,9 +152,10 @@ std::string ParamSpec::range_text() const {
 namespace {
 
 SourceLocation loc_of(const YAML::Node& n, const std::string& file) {
-  const YAML::Mark m = n.Mark();
   SourceLocation l;
   l.file = file;
+  if (!n.IsDefined() || file.empty()) return l;  // no file: positions would mean nothing
+  const YAML::Mark m = n.Mark();
   if (!m.is_null()) {
     l.line = m.line + 1;
     l.column = m.column + 1;

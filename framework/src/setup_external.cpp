@@ -1,18 +1,62 @@
 #include "setup_external.hpp"
 
 #include "armando/error.hpp"
-
-#if __has_include("armando/io/particle_file.hpp")
 #include "armando/io/particle_file.hpp"
-#define ARMANDO_HAVE_PARTICLE_FILE 1
-#endif
 
 namespace armando {
 
+namespace {
+
+// Append the real particles of `src` to `ps`, mapping material names onto the case's.
+void append_particles(ParticleSet& ps, const ParticleSet& src, const std::vector<std::string>& names,
+                      const Case& c, int region_material, bool keep_file_material,
+                      const std::filesystem::path& path) {
+  if (src.dim != ps.dim)
+    throw InputError("particle file " + path.string() + " is " + std::to_string(src.dim) +
+                     "D but the case is " + std::to_string(ps.dim) + "D");
+  for (std::size_t k = 0; k < src.n_real; ++k) {
+    const std::size_t i = ps.add_real();
+    for (int d = 0; d < 3; ++d) {
+      ps.x[d][i] = src.x[d][k];
+      ps.v[d][i] = src.v[d][k];
+    }
+    ps.rho[i] = src.rho[k];
+    ps.p[i] = src.p[k];
+    ps.e[i] = src.e[k];
+    ps.m[i] = src.m[k];
+    ps.h[i] = src.h[k];
+    ps.kind[i] = src.kind[k] == Kind::ghost ? Kind::fluid : src.kind[k];
+    int mat = region_material;
+    if (keep_file_material) {
+      const auto fm = static_cast<std::size_t>(src.material[k]);
+      const std::string name = fm < names.size() ? names[fm] : std::to_string(src.material[k]);
+      mat = c.material_index(name, SourceLocation{path.string(), 0, 0});
+    }
+    ps.material[i] = mat;
+  }
+}
+
+}  // namespace
+
 void load_external(const std::string& shape, const std::filesystem::path& path, const Params& r,
                    const Case& c, int material, double rho0, ParticleSet& ps) {
-  (void)r, (void)c, (void)material, (void)rho0, (void)ps, (void)path;
-  throw InputError("particles: shape '" + shape + "' is not available in this build");
+  if (shape == "file") {
+    std::vector<std::string> names;
+    const ParticleSet src = read_particle_file(path, &names);
+    // A region that names a material overrides the file's; otherwise file names map by name.
+    append_particles(ps, src, names, c, material, r.string("material").empty(), path);
+    const double dx = r.real("dx");
+    for (std::size_t i = ps.size() - src.n_real; i < ps.size(); ++i) {
+      if (r.real("rho") > 0 || !(ps.rho[i] > 0)) ps.rho[i] = rho0;
+      if (r.real("h") > 0) ps.h[i] = r.real("h");
+      else if (dx > 0 && r.given("h_factor")) ps.h[i] = r.real("h_factor") * dx;
+      if (!(ps.h[i] > 0)) r.fail("h", "the particle file holds no smoothing length; give h or dx");
+      if (r.real("mass") > 0) ps.m[i] = r.real("mass");
+      if (!(ps.m[i] > 0)) r.fail("mass", "the particle file holds no mass; give mass");
+    }
+    return;
+  }
+  throw InputError("particles: shape 'mesh' needs the geometry module (not in this build)");
 }
 
 }  // namespace armando

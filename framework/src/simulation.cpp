@@ -12,10 +12,7 @@
 #include <sstream>
 
 #include "armando/io/atomic_file.hpp"
-#if __has_include("armando/io/checkpoint.hpp")
 #include "armando/io/checkpoint.hpp"
-#define ARMANDO_HAVE_CHECKPOINT 1
-#endif
 #include "armando/setup.hpp"
 
 namespace armando {
@@ -94,7 +91,6 @@ Simulation::Simulation(const Case& c, Registry& reg, const RunOptions& opt)
   dt_ = tp.real("dt");
   checkpoint_every_ = c.output.integer("checkpoint_every");
 
-#ifdef ARMANDO_HAVE_CHECKPOINT
   if (!opt.restart.empty()) {
     CheckpointState st;
     ps_ = read_checkpoint(opt.restart, st);
@@ -107,12 +103,14 @@ Simulation::Simulation(const Case& c, Registry& reg, const RunOptions& opt)
     first_step_ = false;
     if (st.scalars.count("first_step")) first_step_ = st.scalars.at("first_step") != 0.0;
     restored_rates_ = st.extra;
+    if (st.scalars.count("next_dt")) {
+      next_dt_ = st.scalars.at("next_dt");
+      have_next_dt_ = true;
+    }
     if (tp.real("dt") > 0) dt_ = tp.real("dt");
     spdlog::info("restarting from {} at step {}, t = {:.6g} s", opt.restart.string(), step_,
                  time_);
-  } else
-#endif
-  {
+  } else {
     ps_ = make_particles(c, eos_);
     for (auto& b : boundaries_) b->setup(ps_);
     for (auto& s : sources_) s->initialise(ps_);
@@ -306,7 +304,7 @@ double Simulation::choose_dt() {
   const double C = case_.time.real("courant"), F = case_.time.real("force_factor");
   double dt_min = std::numeric_limits<double>::infinity();
   const std::size_t n = ps_.n_real;
-  const bool have_rates = rates_.a[0].size() == n && !first_step_;
+  const bool have_rates = rates_.a[0].size() == n;
 #pragma omp parallel for reduction(min : dt_min) schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (!moves(ps_.kind[i])) continue;
@@ -321,6 +319,10 @@ double Simulation::choose_dt() {
       if (a > 0) dt_min = std::min(dt_min, F * std::sqrt(ps_.h[i] / a));
     }
   }
+  {
+    StepContext ctx{ps_, table_, eos_raw_, case_.dim, time_, dt_, step_};
+    for (const auto& t : terms_) dt_min = std::min(dt_min, t->max_dt(ctx, rates_));
+  }
   const double fixed = case_.time.real("dt");
   if (fixed > 0) {
     if (std::isfinite(dt_min) && fixed > dt_min && !warned_cfl_) {
@@ -334,7 +336,7 @@ double Simulation::choose_dt() {
   if (!std::isfinite(dt_min) || dt_min <= 0)
     throw RunError("cannot choose a time step: no sound speed or velocity sets a CFL limit "
                    "(give time.dt)");
-  if (end_time_ > 0 && time_ + dt_min > end_time_) dt_min = std::max(end_time_ - time_, 1e-300);
+  if (end_time_ > 0 && time_ + dt_min > end_time_) dt_min = end_time_ - time_;
   return dt_min;
 }
 
@@ -366,15 +368,15 @@ void Simulation::check_state() const {
       }
     }
     if (!bad && moves(ps_.kind[i])) {
-      // A particle that crossed more than its smoothing length in one step has left the
+      // A particle that jumped past its whole kernel support in one step has left the
       // stability region of any explicit scheme: stop with the figures, not with garbage.
       const double v = std::sqrt(ps_.v[0][i] * ps_.v[0][i] + ps_.v[1][i] * ps_.v[1][i] +
                                  ps_.v[2][i] * ps_.v[2][i]);
-      if (v * dt_ > ps_.h[i]) {
+      if (v * dt_ > table_.support() * ps_.h[i]) {
         std::ostringstream o;
         o << "step " << step_ << " (t = " << time_ << " s): CFL violation: particle " << ps_.id[i]
           << " moves " << v * dt_ << " m in one step (|v| = " << v << " m/s, dt = " << dt_
-          << " s), more than its smoothing length h = " << ps_.h[i]
+          << " s), beyond its kernel support " << table_.support() * ps_.h[i]
           << " m; reduce time.dt (or set time.dt: 0 for the CFL rule)";
         throw RunError(o.str());
       }
@@ -403,11 +405,16 @@ void Simulation::advance() {
   auto t0 = Clock::now();
   maybe_reorder();
   phases_.neighbours += seconds_since(t0);
-  if (first_step_ && case_.time.real("dt") <= 0) {
-    // The CFL rule needs sound speeds: evaluate the EOS once on the initial state.
+  if (first_step_ && !initial_evaluated_) {
+    // The CFL rule (and its warning for a fixed dt) needs sound speeds and accelerations of
+    // the initial state.
     evaluate(time_, 0.0);
+    initial_evaluated_ = true;
   }
-  dt_ = choose_dt();
+  // The step size is chosen from the state at the end of the previous step (saved in
+  // checkpoints), so a restart takes exactly the step the uninterrupted run takes.
+  if (!have_next_dt_) next_dt_ = choose_dt();
+  dt_ = next_dt_;
   const PhaseTimes before = phases_;
   t0 = Clock::now();
   integrator_->step(*this, time_, dt_, first_step_);
@@ -421,6 +428,8 @@ void Simulation::advance() {
   time_ += dt_;
   ps_.clear_ghosts();
   check_state();
+  next_dt_ = choose_dt();
+  have_next_dt_ = true;
 }
 
 Simulation::Totals Simulation::totals() const {
@@ -440,20 +449,18 @@ Simulation::Totals Simulation::totals() const {
 }
 
 void Simulation::write_checkpoint(const fs::path& file) const {
-#ifdef ARMANDO_HAVE_CHECKPOINT
   CheckpointState st;
   st.step = step_;
   st.time = time_;
   st.dt = dt_;
   st.case_text = case_.resolved_yaml();
+  st.materials = case_.material_names();
   st.scalars["first_step"] = first_step_ ? 1.0 : 0.0;
+  if (have_next_dt_) st.scalars["next_dt"] = next_dt_;
   for (int k = 0; k < 3; ++k) st.extra["rates.a" + std::to_string(k)] = rates_.a[k];
   ParticleSet copy = ps_;
   copy.clear_ghosts();
   armando::write_checkpoint(file, copy, st);
-#else
-  (void)file;
-#endif
 }
 
 void Simulation::write_outputs(bool final_frame) {
@@ -484,7 +491,8 @@ RunSummary Simulation::run() {
   if (opt_.restart.empty()) write_outputs(false);
   auto finished = [&] {
     if (end_step_ >= 0) return step_ >= end_step_;
-    return time_ >= end_time_ * (1 - 1e-12);
+    // Done when the time left is a rounding error of the last step.
+    return end_time_ - time_ <= 1e-9 * std::max(dt_, end_time_ * 1e-6);
   };
   while (!finished()) {
     advance();

@@ -125,6 +125,9 @@ class Simulation final : public Driver {
   double end_time_ = 0;
   bool first_step_ = true;
   bool warned_cfl_ = false;
+  bool initial_evaluated_ = false;
+  bool have_next_dt_ = false;
+  double next_dt_ = 0;
   long checkpoint_every_ = 0;
   std::filesystem::path out_dir_;
   PhaseTimes phases_;
