@@ -30,9 +30,7 @@ Box bounding_box(const ParticleSet& ps, std::size_t count, int dim) {
     double lo = std::numeric_limits<double>::infinity();
     double hi = -lo;
     const double* x = ps.x[static_cast<std::size_t>(d)].data();
-    const auto n = static_cast<long>(count);
-#pragma omp parallel for reduction(min : lo) reduction(max : hi) schedule(static)
-    for (long i = 0; i < n; ++i) {
+    for (std::size_t i = 0; i < count; ++i) {
       if (x[i] < lo) lo = x[i];
       if (x[i] > hi) hi = x[i];
     }
@@ -73,16 +71,14 @@ void CellGrid::build(const ParticleSet& ps, std::size_t count, int dim, const Bo
   cell_.resize(count);
   slot_.resize(count);
   sorted_.resize(count);
-  const long n = static_cast<long>(count);
   const double* x = ps.x[0].data();
   const double* y = ps.x[1].data();
   const double* z = ps.x[2].data();
-#pragma omp parallel for schedule(static)
-  for (long i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < count; ++i) {
     const int cx = axis_cell(x[i], lo_[0], inv_edge_, n_[0]);
     const int cy = dim_ > 1 ? axis_cell(y[i], lo_[1], inv_edge_, n_[1]) : 0;
     const int cz = dim_ > 2 ? axis_cell(z[i], lo_[2], inv_edge_, n_[2]) : 0;
-    cell_[static_cast<std::size_t>(i)] = static_cast<std::uint32_t>(cx + n_[0] * (cy + n_[1] * cz));
+    cell_[i] = static_cast<std::uint32_t>(cx + n_[0] * (cy + n_[1] * cz));
   }
 
   // Counting sort. start_[c] first holds the count of cell c-1, then the prefix sums; the

@@ -3,7 +3,9 @@
 // The particles of one cell are contiguous in `sorted()`, and cells are numbered row-major
 // (x fastest), so a row of adjacent cells along x is one contiguous range: a neighbour query
 // copies a few ranges instead of visiting cells one by one. The grid is a plain object built
-// from a box (no global state), so a subdomain can own one.
+// from a box (no global state), so a subdomain can own one. The build is serial: at 1M
+// particles it takes ~12 ms of CPU, and OpenMP loops here measured slower (memory-bound
+// loops, barrier cost) on the 2-core development machine.
 #pragma once
 
 #include <cstddef>

@@ -8,9 +8,7 @@ namespace armando::nnps {
 double max_h(const ParticleSet& ps, std::size_t count) {
   double hm = 0.0;
   const double* h = ps.h.data();
-  const auto n = static_cast<long>(count);
-#pragma omp parallel for reduction(max : hm) schedule(static)
-  for (long i = 0; i < n; ++i)
+  for (std::size_t i = 0; i < count; ++i)
     if (h[i] > hm) hm = h[i];
   return hm;
 }
@@ -27,10 +25,7 @@ bool SkinGuard::holds(const ParticleSet& ps) const {
   const std::size_t n = ps.size();
   if (n != count()) return false;
   double d2max = 0.0;
-  const auto nl = static_cast<long>(n);
-#pragma omp parallel for reduction(max : d2max) schedule(static)
-  for (long i = 0; i < nl; ++i) {
-    const auto k = static_cast<std::size_t>(i);
+  for (std::size_t k = 0; k < n; ++k) {
     const double dx = ps.x[0][k] - x0_[0][k];
     const double dy = ps.x[1][k] - x0_[1][k];
     const double dz = ps.x[2][k] - x0_[2][k];
