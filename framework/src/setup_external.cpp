@@ -1,6 +1,8 @@
 #include "setup_external.hpp"
 
 #include "armando/error.hpp"
+#include "armando/geometry/read_mesh.hpp"
+#include "armando/geometry/spray.hpp"
 #include "armando/io/particle_file.hpp"
 
 namespace armando {
@@ -56,7 +58,25 @@ void load_external(const std::string& shape, const std::filesystem::path& path, 
     }
     return;
   }
-  throw InputError("particles: shape 'mesh' needs the geometry module (not in this build)");
+  // mesh: a lattice sprayed into a tetrahedral (3D) or triangle (2D) mesh, lengths scaled
+  // from the mesh's unit to metres.
+  geometry::Mesh mesh = geometry::read_mesh(path);
+  geometry::scale_mesh(mesh, r.real("scale"));
+  if (mesh.dim() != ps.dim)
+    r.fail("path", "the mesh is " + std::to_string(mesh.dim()) + "D but the case is " +
+                       std::to_string(ps.dim) + "D");
+  geometry::SprayOptions o;
+  o.dx = r.real("dx");
+  if (!(o.dx > 0)) r.fail("dx", "a mesh region needs dx > 0");
+  o.rho0 = rho0;
+  o.h_factor = r.real("h") > 0 ? r.real("h") / o.dx : r.real("h_factor");
+  o.material = material;
+  o.offset = r.string("offset") == "node" ? geometry::LatticeOffset::node
+                                          : geometry::LatticeOffset::cell;
+  const geometry::SprayResult res = geometry::spray(mesh, o);
+  append_particles(ps, res.particles, {}, c, material, false, path);
+  if (r.real("mass") > 0)
+    for (std::size_t i = ps.size() - res.particles.n_real; i < ps.size(); ++i) ps.m[i] = r.real("mass");
 }
 
 }  // namespace armando

@@ -1,0 +1,114 @@
+// Initial particles from `particles:` regions: lattices, unions, meshes, particle files and
+// per-region initial fields.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "armando/case.hpp"
+#include "armando/io/particle_file.hpp"
+#include "armando/plugin_loader.hpp"
+#include "armando/setup.hpp"
+#include "run_command.hpp"
+
+namespace {
+
+armando::ParticleSet particles_of(const std::string& yaml) {
+  armando::Registry& reg = armando::global_registry();
+  const armando::Case c = armando::load_case_text(yaml, ".", {}, reg);
+  std::vector<std::shared_ptr<armando::Eos>> eos;
+  for (const auto& m : c.materials) {
+    armando::ModelContext ctx;
+    ctx.dim = c.dim;
+    eos.push_back(reg.create<armando::Eos>(m.eos.type, m.eos.params, ctx));
+  }
+  return armando::make_particles(c, eos);
+}
+
+std::string head(int dim) {
+  return "dimension: " + std::to_string(dim) +
+         "\ntime: {dt: 1.0e-7, steps: 1}\n"
+         "materials:\n"
+         "  hg: {eos: shock, rho0: 13540, c0: 1490, gamma0: 1.96, s: 2.047, specific_heat: 139}\n"
+         "  gas: {eos: ideal_gas, rho0: 1.2}\n"
+         "particles:\n";
+}
+
+}  // namespace
+
+TEST(Regions, BoxLatticeCountMassAndSpacing) {
+  const auto ps = particles_of(head(3) +
+                               "  - {shape: box, min: [0, 0, 0], max: [0.01, 0.02, 0.03], dx: 0.001, material: hg, h_factor: 2}\n");
+  ASSERT_EQ(ps.n_real, 10u * 20u * 30u);
+  EXPECT_DOUBLE_EQ(ps.m[0], 13540 * 1e-9);
+  EXPECT_DOUBLE_EQ(ps.h[0], 0.002);
+  EXPECT_DOUBLE_EQ(ps.x[0][0], 0.0005);  // cell-centred
+  EXPECT_DOUBLE_EQ(ps.rho[0], 13540);
+}
+
+TEST(Regions, SphereAndCylinderVolumesAndUnion) {
+  const double dx = 0.0005, R = 0.01, L = 0.04;
+  const auto sphere = particles_of(head(3) + "  - {shape: sphere, centre: [0, 0, 0], radius: 0.01, dx: 0.0005, material: hg}\n");
+  const double vs = static_cast<double>(sphere.n_real) * dx * dx * dx;
+  EXPECT_NEAR(vs / (4.0 / 3.0 * std::numbers::pi * R * R * R), 1.0, 0.01);
+  const auto cyl = particles_of(head(3) +
+                                "  - {shape: cylinder, centre: [0, 0, 0], axis: [0, 0, 1], radius: 0.01, length: 0.04, dx: 0.0005, material: hg}\n");
+  const double vc = static_cast<double>(cyl.n_real) * dx * dx * dx;
+  EXPECT_NEAR(vc / (std::numbers::pi * R * R * L), 1.0, 0.01);
+  // A box overlapping the cylinder adds only the points the cylinder does not hold.
+  const auto both = particles_of(head(3) +
+                                 "  - {shape: cylinder, centre: [0, 0, 0], axis: [0, 0, 1], radius: 0.01, length: 0.04, dx: 0.0005, material: hg}\n"
+                                 "  - {shape: box, min: [-0.01, -0.01, 0], max: [0.01, 0.01, 0.04], dx: 0.0005, material: gas}\n");
+  EXPECT_EQ(both.n_real, 40u * 40u * 80u);
+  std::size_t gas = 0;
+  for (std::size_t i = 0; i < both.n_real; ++i) gas += both.material[i] == 1;
+  EXPECT_EQ(gas, both.n_real - cyl.n_real);
+}
+
+TEST(Regions, TemperatureRiseAndGaussianCore) {
+  const auto ps = particles_of(
+      head(3) +
+      "  - {shape: cylinder, centre: [0, 0, 0], axis: [0, 0, 1], radius: 0.01, length: 0.02, dx: 0.001,\n"
+      "     material: hg, temperature_rise: 10, heat_peak_temperature: 200, heat_sigma: 0.0025,\n"
+      "     heat_centre: [0, 0, 0], heat_axis: [0, 0, 1]}\n");
+  for (std::size_t i = 0; i < ps.n_real; ++i) {
+    const double r2 = ps.x[0][i] * ps.x[0][i] + ps.x[1][i] * ps.x[1][i];
+    const double expect = 139.0 * 10 + 139.0 * 200 * std::exp(-0.5 * r2 / (0.0025 * 0.0025));
+    ASSERT_NEAR(ps.e[i], expect, 1e-9 * expect) << i;
+  }
+}
+
+TEST(Regions, TemperatureWithoutSpecificHeatIsAnError) {
+  try {
+    particles_of(head(2) + "  - {shape: box, min: [0, 0], max: [1, 1], dx: 0.1, material: gas, temperature_rise: 5}\n");
+    FAIL() << "no error";
+  } catch (const armando::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("specific_heat"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Regions, MeshRegionMatchesTheFixtureVolume) {
+  // The fixture's README: a cell-centred lattice at dx = 0.1 (cm) keeps N with N dx^3 = 24.501.
+  const auto ps = particles_of(head(3) + "  - {shape: mesh, path: " + std::string(ARMANDO_FIXTURES) +
+                               "/meshes/cylinder_d2_l8_free.bdf, scale: 0.01, dx: 0.001, material: hg}\n");
+  EXPECT_NEAR(static_cast<double>(ps.n_real) * 1e-9, 24.501e-6, 0.0005e-6);
+  for (std::size_t i = 0; i < ps.n_real; ++i) {
+    ASSERT_LE(ps.x[0][i] * ps.x[0][i] + ps.x[1][i] * ps.x[1][i], 0.01 * 0.01 * 1.0001);
+    ASSERT_GE(ps.x[2][i], 0.0);
+    ASSERT_LE(ps.x[2][i], 0.08);
+  }
+}
+
+TEST(Regions, ParticleFileRegionReadsWhatSprayWrote) {
+  const auto dir = std::filesystem::temp_directory_path() / "armando_regions_file";
+  std::filesystem::create_directories(dir);
+  const auto h5 = dir / "cube.h5";
+  const auto r = armando::testing::run_command(
+      armando::testing::armando_exe() + " spray " + std::string(ARMANDO_FIXTURES) +
+      "/meshes/unit_cube_free.bdf --dx 0.1 --rho0 13540 --material hg -o " + h5.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto ps = particles_of(head(3) + "  - {shape: file, path: " + h5.string() + "}\n");
+  EXPECT_EQ(ps.n_real, 1000u);
+  EXPECT_EQ(ps.material[0], 0);  // mapped by name onto the case's 'hg'
+  EXPECT_DOUBLE_EQ(ps.rho[0], 13540);
+}
