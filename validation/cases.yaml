@@ -8,7 +8,7 @@ cases:
     description: >
       Liu & Liu (2003) shock tube: 400 particles on [-0.6, 0.6], rho 1 / 0.25, p 1 / 0.1795,
       gamma 1.4, dt 0.005, 40 steps (t = 0.2); exact Riemann solution (Toro ch. 4).
-    config: configs/validation/sod.yaml
+    config: configs/sod.yaml
     run: ["{armando}", "run", "{config}", "--output", "{out}"]
     snapshot: "*_000040.csv"        # step 40 = t 0.2, whatever the case is called
     compare: validation/sod/compare_sod.py
@@ -19,7 +19,7 @@ cases:
     description: >
       Cylindrical Sedov-Taylor blast: E = 1 per unit depth in a uniform gas rho0 = 1,
       gamma 1.4, t = 0.1 (R = 0.3175); shock radius within 5 %.
-    config: configs/validation/sedov2d.yaml
+    config: configs/sedov_2d.yaml
     run: ["{armando}", "run", "{config}", "--output", "{out}"]
     snapshot: "*.csv"               # the last snapshot (t = 0.1)
     compare: validation/sedov/compare_sedov.py

@@ -12,3 +12,53 @@ add_test(NAME validation_compare_scripts
 set_tests_properties(validation_exact_riemann validation_sedov_exact validation_compare_scripts
   PROPERTIES LABELS validation-quick TIMEOUT 300
              ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg")
+
+# Solver runs of the validation cases and their comparison with the exact solutions.  Each
+# case: clean its output folder, run armando, then compare (the fixtures order the three
+# and make `ctest -R compare` run what it needs).  The runs write into the build tree, where
+# validation/report.py then collects them (its case names: sod, sedov2d).
+set(_valout "${CMAKE_BINARY_DIR}/validation")
+function(armando_validation_case name config label)
+  add_test(NAME validation_${name}_clean
+           COMMAND ${CMAKE_COMMAND} -E rm -rf "${_valout}/${name}")
+  add_test(NAME validation_${name}_run
+           COMMAND $<TARGET_FILE:armando> run "${CMAKE_SOURCE_DIR}/configs/${config}"
+                   --output "${_valout}/${name}")
+  add_test(NAME validation_${name}_compare COMMAND ${ARMANDO_VALIDATION_PYTHON} ${ARGN})
+  # The comparison plot is part of the result: its absence is a failure of its own.
+  add_test(NAME validation_${name}_plot
+           COMMAND ${ARMANDO_VALIDATION_PYTHON} -c
+                   "import os,sys; p=sys.argv[1]; sys.exit(0 if os.path.getsize(p) > 1000 else 1)"
+                   "${_valout}/${name}/${name}.png")
+  set_tests_properties(validation_${name}_clean PROPERTIES FIXTURES_SETUP ${name}_clean)
+  set_tests_properties(validation_${name}_run PROPERTIES
+    FIXTURES_REQUIRED ${name}_clean FIXTURES_SETUP ${name}_run)
+  set_tests_properties(validation_${name}_compare PROPERTIES
+    FIXTURES_REQUIRED "${name}_clean;${name}_run" FIXTURES_SETUP ${name}_compare)
+  set_tests_properties(validation_${name}_plot PROPERTIES
+    FIXTURES_REQUIRED "${name}_run;${name}_compare")
+  set_tests_properties(validation_${name}_clean validation_${name}_run validation_${name}_compare
+                       validation_${name}_plot
+    PROPERTIES LABELS ${label} TIMEOUT 600 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg")
+endfunction()
+
+armando_validation_case(sod sod.yaml validation-quick
+  ${_val}/sod/compare_sod.py "${_valout}/sod/sod_000040.csv" --t 0.2
+  --max-mean-rho-error 1.2e-2 --plot "${_valout}/sod/sod.png" --json "${_valout}/sod/sod.json"
+  --case sod)
+# 10,000 particles x 2,000 steps: 330 s on the 2 shared cores, so not in the quick set.
+armando_validation_case(sedov2d sedov_2d.yaml validation
+  ${_val}/sedov/compare_sedov.py "${_valout}/sedov2d/sedov2d_002000.csv" --t 0.1 --E 1.0
+  --rho0 1.0 --gamma 1.4 --dim 2 --max-shock-radius-error 0.05
+  --plot "${_valout}/sedov2d/sedov2d.png" --json "${_valout}/sedov2d/sedov2d.json"
+  --case sedov2d)
+
+# The report over the runs above (no new runs: it reads their snapshots). It needs the Sod
+# run; the Sedov case is included when its (slow, label validation) run has been made,
+# else it is listed "not run". A case that ran and fails its tolerance fails this test.
+add_test(NAME validation_report
+         COMMAND ${ARMANDO_VALIDATION_PYTHON} ${_val}/report.py --cases ${_val}/cases.yaml
+                 --no-run --runs "${_valout}" --out "${_valout}/report")
+set_tests_properties(validation_report PROPERTIES
+  FIXTURES_REQUIRED "sod_run" LABELS validation-quick TIMEOUT 300
+  ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg")
