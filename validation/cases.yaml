@@ -6,8 +6,9 @@
 cases:
   - name: sod
     description: >
-      Liu & Liu (2003) shock tube: 400 particles on [-0.6, 0.6], rho 1 / 0.25, p 1 / 0.1795,
-      gamma 1.4, dt 0.005, 40 steps (t = 0.2); exact Riemann solution (Toro ch. 4).
+      Liu & Liu (2003) shock tube: 400 particles on [-0.6, 0.6] (ends closed by 40 wall
+      particles), rho 1 / 0.25, p 1 / 0.1795, gamma 1.4, dt 0.005, 40 steps (t = 0.2),
+      signal-velocity viscosity; exact Riemann solution (Toro ch. 4).
     config: configs/sod.yaml
     run: ["{armando}", "run", "{config}", "--output", "{out}"]
     snapshot: "*_000040.csv"        # step 40 = t 0.2, whatever the case is called

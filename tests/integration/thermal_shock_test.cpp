@@ -61,11 +61,12 @@ TEST(ThermalShock, CorePressureIsGammaRhoE) {
   const auto& ps = sim.particles();
   std::vector<double> e0(ps.n_real);
   for (std::size_t i = 0; i < ps.n_real; ++i) e0[ps.id[i]] = ps.e[i];
-  // The deposit itself: peak e on the axis is just below 27,800 J/kg (no particle sits on it).
+  // The deposit itself: with 12 cell-centred points across, the innermost particles sit at
+  // r^2 = 2 (dx/2)^2 from the axis, so they hold peak * exp(-dx^2 / (4 sigma^2)).
   double emax = 0;
   for (double e : e0) emax = std::max(emax, e);
-  EXPECT_GT(emax, 0.95 * kPeakE);
-  EXPECT_LE(emax, kPeakE);
+  const double dx = 0.02 / 12.0;
+  EXPECT_NEAR(emax, kPeakE * std::exp(-dx * dx / (4.0 * kSigma * kSigma)), 1e-3 * kPeakE);
 
   for (int s = 0; s < 3; ++s) sim.advance();  // t = 0.6 us
   const Core early = core_pressure(ps, e0);
