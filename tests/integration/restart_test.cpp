@@ -128,7 +128,7 @@ output:
 )";
   const fs::path c = write_text(d / "kill.yaml", many);
   std::mt19937 rng(static_cast<unsigned>(::getpid()));
-  std::uniform_int_distribution<int> wait_ms(600, 1800);
+  std::uniform_int_distribution<int> wait_ms(0, 900);
   for (int round = 0; round < 3; ++round) {
     const fs::path out = d / ("out" + std::to_string(round));
     const pid_t pid = fork();
@@ -139,6 +139,10 @@ output:
             static_cast<char*>(nullptr));
       _exit(127);
     }
+    // Kill at a random moment after the first checkpoint exists (a loaded machine may take
+    // a while to start the run).
+    for (int t = 0; t < 600 && !fs::exists(out / "checkpoint_000005.h5"); ++t)
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
     std::this_thread::sleep_for(std::chrono::milliseconds(wait_ms(rng)));
     kill(pid, SIGKILL);
     int status = 0;

@@ -1,0 +1,98 @@
+// Integrators against an exact solution: particles in a harmonic potential a = -w^2 x with
+// de/dt = w^2 x v (any smooth rate works), driven through the same
+// Driver interface the simulation implements. Both schemes must be second order.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "armando/integrator.hpp"
+#include "armando/plugin_loader.hpp"
+
+namespace {
+
+class HarmonicDriver final : public armando::Driver {
+ public:
+  explicit HarmonicDriver(double w) : w_(w) {
+    ps_.dim = 1;
+    ps_.add_real();
+    ps_.x[0][0] = 1.0;
+    ps_.v[0][0] = 0.0;
+    ps_.rho[0] = 1.0;
+    ps_.h[0] = 1.0;
+    ps_.m[0] = 1.0;
+    rates_.resize(1);
+  }
+  armando::ParticleSet& particles() override { return ps_; }
+  armando::Rates& rates() override { return rates_; }
+  void evaluate(double, double) override {
+    ++evaluations;
+    rates_.a[0][0] = -w_ * w_ * ps_.x[0][0];
+    rates_.dedt[0] = w_ * w_ * ps_.x[0][0] * ps_.v[0][0];
+    rates_.drhodt[0] = 0.0;
+  }
+  bool density_from_rate() const override { return false; }
+  void update_smoothing(double) override {}
+  int evaluations = 0;
+
+ private:
+  double w_;
+  armando::ParticleSet ps_;
+  armando::Rates rates_;
+};
+
+// Run one period and return the position error at t = T (exact x = cos(w t) = 1).
+double period_error(const std::string& name, int steps, int* evals = nullptr) {
+  armando::Registry& reg = armando::global_registry();
+  const auto& entry = reg.find("integrator", name);
+  const armando::Params p = armando::Params::from_yaml(YAML::Node(), entry.params, "", name);
+  armando::ModelContext ctx;
+  ctx.dim = 1;
+  auto integ = reg.create<armando::Integrator>(name, p, ctx);
+  const double w = 2 * std::numbers::pi;
+  HarmonicDriver d(w);
+  integ->register_fields(d.particles());
+  const double dt = 1.0 / steps;
+  for (int s = 0; s < steps; ++s) integ->step(d, s * dt, dt, s == 0);
+  if (evals) *evals = d.evaluations;
+  return std::abs(d.particles().x[0][0] - 1.0);
+}
+
+}  // namespace
+
+class SecondOrder : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(SecondOrder, ErrorFallsFourfoldWhenDtHalves) {
+  const double e1 = period_error(GetParam(), 200);
+  const double e2 = period_error(GetParam(), 400);
+  const double e3 = period_error(GetParam(), 800);
+  EXPECT_LT(e1, 2e-2) << GetParam();
+  EXPECT_NEAR(e1 / e2, 4.0, 0.6) << GetParam() << " " << e1 << " " << e2;
+  EXPECT_NEAR(e2 / e3, 4.0, 0.6) << GetParam() << " " << e2 << " " << e3;
+}
+
+INSTANTIATE_TEST_SUITE_P(Integrators, SecondOrder,
+                         ::testing::Values("leapfrog", "predictor_corrector"));
+
+TEST(Integrators, EvaluationsPerStep) {
+  int evals = 0;
+  period_error("leapfrog", 100, &evals);
+  EXPECT_EQ(evals, 100);
+  period_error("predictor_corrector", 100, &evals);
+  EXPECT_EQ(evals, 200);
+}
+
+TEST(Integrators, WallParticlesDoNotMove) {
+  armando::Registry& reg = armando::global_registry();
+  for (const char* name : {"leapfrog", "predictor_corrector"}) {
+    const auto& entry = reg.find("integrator", name);
+    auto integ = reg.create<armando::Integrator>(
+        name, armando::Params::from_yaml(YAML::Node(), entry.params, "", name), {});
+    HarmonicDriver d(1.0);
+    d.particles().kind[0] = armando::Kind::wall;
+    integ->register_fields(d.particles());
+    for (int s = 0; s < 10; ++s) integ->step(d, s * 0.01, 0.01, s == 0);
+    EXPECT_EQ(d.particles().x[0][0], 1.0) << name;
+    EXPECT_EQ(d.particles().v[0][0], 0.0) << name;
+  }
+}
