@@ -195,3 +195,20 @@ TEST(Cli, DescribeShockListsParametersWithUnits) {
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("did you mean 'shock'?"), std::string::npos) << bad.err;
 }
+
+TEST(Cli, UnwritableOutputFolderFailsBeforeTheRun) {
+  const fs::path d = scratch();
+  const fs::path f = write_text(d / "tube.yaml", good_case());
+  const auto r = run_command(armando_exe() + " run " + f.string() + " --output /proc/armando_no_such");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("/proc/armando_no_such"), std::string::npos) << r.err;
+}
+
+TEST(Cli, MissingCaseFileAndBadOptions) {
+  auto r = run_command(armando_exe() + " run /nonexistent/case.yaml");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("/nonexistent/case.yaml"), std::string::npos) << r.err;
+  r = run_command(armando_exe() + " run --steps many x.yaml");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--steps"), std::string::npos) << r.err;
+}
