@@ -29,6 +29,7 @@ struct ModelContext {
   std::filesystem::path case_dir;     // folder of the case file (relative paths start here)
   std::string owner;                  // config path of the model, e.g. "materials.mercury"
   const class Registry* registry = nullptr;
+  std::vector<std::string> materials;  // the case's material names, in index order (may be empty)
 };
 
 class Registry {
