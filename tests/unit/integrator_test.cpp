@@ -6,6 +6,8 @@
 #include <cmath>
 #include <numbers>
 
+#include <yaml-cpp/yaml.h>
+
 #include "armando/integrator.hpp"
 #include "armando/plugin_loader.hpp"
 
@@ -41,7 +43,9 @@ class HarmonicDriver final : public armando::Driver {
   armando::Rates rates_;
 };
 
-// Run one period and return the position error at t = T (exact x = cos(w t) = 1).
+// Run a quarter period and return the position error at t = T/4 (exact x = cos(pi/2) = 0):
+// there the error is the phase error itself, second order (at a full period it would
+// cancel to fourth order).
 double period_error(const std::string& name, int steps, int* evals = nullptr) {
   armando::Registry& reg = armando::global_registry();
   const auto& entry = reg.find("integrator", name);
@@ -52,10 +56,10 @@ double period_error(const std::string& name, int steps, int* evals = nullptr) {
   const double w = 2 * std::numbers::pi;
   HarmonicDriver d(w);
   integ->register_fields(d.particles());
-  const double dt = 1.0 / steps;
+  const double dt = 0.25 / steps;
   for (int s = 0; s < steps; ++s) integ->step(d, s * dt, dt, s == 0);
   if (evals) *evals = d.evaluations;
-  return std::abs(d.particles().x[0][0] - 1.0);
+  return std::abs(d.particles().x[0][0]);
 }
 
 }  // namespace
