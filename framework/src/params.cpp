@@ -138,7 +138,14 @@ ParamSpec&& ParamSpec::positive() && {
 
 std::string ParamSpec::range_text() const {
   const bool lo = std::isfinite(min), hi = std::isfinite(max);
-  if (lo && hi) return "[" + fmt_real(min) + ", " + fmt_real(max) + "]";
+  if (lo && hi) {
+    std::string s = "[";
+    s += fmt_real(min);
+    s += ", ";
+    s += fmt_real(max);
+    s += ']';
+    return s;
+  }
   if (lo) {
     std::string s = min_exclusive ? "> " : ">= ";
     s += fmt_real(min);
