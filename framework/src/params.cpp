@@ -40,7 +40,12 @@ std::string to_string(const ParamValue& v) {
       for (std::size_t i = 0; i < a.size(); ++i) s += (i ? ", " : "") + fmt_real(a[i]);
       return s + "]";
     }
-    std::string operator()(const std::vector<std::string>& a) const { return "[" + join(a) + "]"; }
+    std::string operator()(const std::vector<std::string>& a) const {
+      std::string s = "[";
+      s += join(a);
+      s += ']';
+      return s;
+    }
   };
   return std::visit(V{}, v);
 }
