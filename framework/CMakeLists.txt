@@ -21,3 +21,6 @@ set_target_properties(armando_framework PROPERTIES OUTPUT_NAME armando_framework
 install(TARGETS armando_framework EXPORT armandoTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/armando DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# The neighbour block's r = sqrt(r^2) loop vectorises only without errno (r^2 >= 0 there) and
+# without CGAL's -frounding-math (no exact predicates in that file).
+set_source_files_properties(src/neighbours.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-rounding-math")

@@ -1,5 +1,6 @@
 #include "armando/neighbours.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace armando {
@@ -9,13 +10,16 @@ void NeighbourBlock::reserve(std::size_t k) {
   for (auto* a : {&dx, &dy, &dz, &r, &w, &gx, &gy, &gz}) a->reserve(k);
 }
 
+void NeighbourBlock::ensure(std::size_t k) {
+  if (k <= j.size()) return;
+  const std::size_t cap = std::max<std::size_t>(k, 2 * j.size());
+  j.resize(cap);
+  for (auto* a : {&dx, &dy, &dz, &r, &w, &gx, &gy, &gz}) a->resize(cap);
+}
+
 void NeighbourBlock::push(Index jj, double ddx, double ddy, double ddz, double rr, double ww,
                           double g) {
-  if (n == j.size()) {
-    const std::size_t cap = n < 32 ? 64 : 2 * n;
-    j.resize(cap);
-    for (auto* a : {&dx, &dy, &dz, &r, &w, &gx, &gy, &gz}) a->resize(cap);
-  }
+  if (n == j.size()) ensure(n < 32 ? 64 : 2 * n);
   j[n] = jj;
   dx[n] = ddx;
   dy[n] = ddy;
@@ -28,21 +32,92 @@ void NeighbourBlock::push(Index jj, double ddx, double ddy, double ddz, double r
   ++n;
 }
 
+// Three passes over plain arrays instead of one push() per neighbour:
+//  1. distance test for every candidate with a branch-free compaction (a candidate is kept
+//     by advancing the write index; about 1 candidate in 3 is a neighbour, a pattern a branch
+//     predictor cannot learn); only j and r^2 are stored, the least work per candidate;
+//  2. dx and r = sqrt(r^2) for the neighbours (x_j is in cache from pass 1);
+//  3. the kernel table lookup and the gradient.
+// When every neighbour has h_j = h_i (constant smoothing) 1/h is one division per block.
+// Values agree with KernelTable::eval to round-off (the gradient's factors are grouped per
+// block); the order of neighbours is the order of the candidates.
 void fill_block(const ParticleSet& ps, const KernelTable& kt, std::size_t i,
                 const std::vector<Index>& cand, NeighbourBlock& block) {
-  block.clear();
+  const std::size_t nc = cand.size();
+  block.ensure(nc);
   const double kappa = kt.support();
-  const double xi = ps.x[0][i], yi = ps.x[1][i], zi = ps.x[2][i], hi = ps.h[i];
-  for (const Index j : cand) {
-    const double ddx = xi - ps.x[0][j], ddy = yi - ps.x[1][j], ddz = zi - ps.x[2][j];
+  const double* __restrict X = ps.x[0].data();
+  const double* __restrict Y = ps.x[1].data();
+  const double* __restrict Z = ps.x[2].data();
+  const double* __restrict H = ps.h.data();
+  const double xi = X[i], yi = Y[i], zi = Z[i], hi = H[i];
+  const Index self = static_cast<Index>(i);
+  const Index* __restrict C = cand.data();
+  Index* __restrict J = block.j.data();
+  double* __restrict DX = block.dx.data();
+  double* __restrict DY = block.dy.data();
+  double* __restrict DZ = block.dz.data();
+  double* __restrict R = block.r.data();
+  double* __restrict W = block.w.data();
+  double* __restrict GX = block.gx.data();
+  double* __restrict GY = block.gy.data();
+  double* __restrict GZ = block.gz.data();
+
+  std::size_t n = 0;
+  bool uniform_h = true;
+  const double half_kappa = 0.5 * kappa;
+  for (std::size_t k = 0; k < nc; ++k) {
+    const Index j = C[k];
+    const double ddx = xi - X[j], ddy = yi - Y[j], ddz = zi - Z[j];
     const double r2 = ddx * ddx + ddy * ddy + ddz * ddz;
-    const double hij = 0.5 * (hi + ps.h[j]);
-    const double s = kappa * hij;
-    if (r2 >= s * s || j == i) continue;
-    const double r = std::sqrt(r2);
-    double g = 0.0;
-    const double w = kt.eval(r, hij, g);
-    block.push(j, ddx, ddy, ddz, r, w, g);
+    const double s = half_kappa * (hi + H[j]);
+    J[n] = j;
+    R[n] = r2;
+    n += static_cast<std::size_t>((r2 < s * s) & (j != self));
+    uniform_h &= H[j] == hi;
+  }
+  block.n = n;
+  for (std::size_t k = 0; k < n; ++k) {
+    const Index j = J[k];
+    DX[k] = xi - X[j];
+    DY[k] = yi - Y[j];
+    DZ[k] = zi - Z[j];
+  }
+
+  const int dim = kt.dim();
+  auto power = [dim](double inv_h) {
+    double hd = inv_h;
+    for (int d = 1; d < dim; ++d) hd *= inv_h;
+    return hd;
+  };
+  if (uniform_h) {
+    // One h for the whole block: the same hij = 0.5 (hi + hi) = hi as pair by pair.
+    const double inv_h = 1.0 / (0.5 * (hi + hi));
+    const double wscale = power(inv_h), gscale = wscale * inv_h * inv_h;
+    for (std::size_t k = 0; k < n; ++k) {
+      const double r = std::sqrt(R[k]);
+      R[k] = r;
+      W[k] = r * inv_h;  // q
+    }
+    for (std::size_t k = 0; k < n; ++k) {
+      double gq;
+      const double w = kt.shape(W[k], gq);
+      W[k] = w * wscale;
+      const double g = gq * gscale;
+      GX[k] = DX[k] * g;
+      GY[k] = DY[k] * g;
+      GZ[k] = DZ[k] * g;
+    }
+  } else {
+    for (std::size_t k = 0; k < n; ++k) {
+      const double r = std::sqrt(R[k]);
+      double g = 0.0;
+      W[k] = kt.eval(r, 0.5 * (hi + H[J[k]]), g);
+      R[k] = r;
+      GX[k] = DX[k] * g;
+      GY[k] = DY[k] * g;
+      GZ[k] = DZ[k] * g;
+    }
   }
 }
 

@@ -34,6 +34,7 @@ ModelContext context_for(const Case& c, const ModelChoice& m, const Registry& re
   ctx.case_dir = c.dir;
   ctx.owner = m.path;
   ctx.registry = &reg;
+  ctx.materials = c.material_names();
   return ctx;
 }
 
@@ -179,6 +180,8 @@ void Simulation::evaluate(double t, double dt) {
   rates_.resize(n_real);
   StepContext ctx{ps_, table_, eos_raw_, case_.dim, t, dt, step_};
 
+  // Pair passes: dynamic chunks balance walls and free-surface particles (fewer neighbours)
+  // against the bulk; each particle's sums are the same whichever thread takes it.
   const int nthreads = omp_get_max_threads();
   std::vector<Scratch> scratch(static_cast<std::size_t>(nthreads));
 
@@ -189,7 +192,7 @@ void Simulation::evaluate(double t, double dt) {
 #pragma omp parallel
     {
       Scratch& s = scratch[static_cast<std::size_t>(omp_get_thread_num())];
-#pragma omp for schedule(static)
+#pragma omp for schedule(dynamic, 64)
       for (std::size_t i = 0; i < n_real; ++i) {
         s.cand.clear();
         nnps_->candidates(ps_, i, s.cand);
@@ -203,7 +206,9 @@ void Simulation::evaluate(double t, double dt) {
 
   // EOS per material, per array (ghosts included: they carry rho, e, material).
   t0 = Clock::now();
-  by_material_.assign(eos_.size(), {});
+  // Keep the index lists' storage from step to step.
+  by_material_.resize(eos_.size());
+  for (auto& idx : by_material_) idx.clear();
   for (std::size_t i = 0; i < n_all; ++i)
     by_material_[static_cast<std::size_t>(ps_.material[i])].push_back(static_cast<Index>(i));
   for (std::size_t mi = 0; mi < eos_.size(); ++mi) {
@@ -234,7 +239,7 @@ void Simulation::evaluate(double t, double dt) {
 #pragma omp parallel
     {
       Scratch& s = scratch[static_cast<std::size_t>(omp_get_thread_num())];
-#pragma omp for schedule(static)
+#pragma omp for schedule(dynamic, 64)
       for (std::size_t i = 0; i < n_all; ++i) {
         s.cand.clear();
         nnps_->candidates(ps_, i, s.cand);
@@ -252,7 +257,7 @@ void Simulation::evaluate(double t, double dt) {
 #pragma omp parallel reduction(+ : pairs)
   {
     Scratch& s = scratch[static_cast<std::size_t>(omp_get_thread_num())];
-#pragma omp for schedule(static)
+#pragma omp for schedule(dynamic, 64)
     for (std::size_t i = 0; i < n_real; ++i) {
       s.cand.clear();
       nnps_->candidates(ps_, i, s.cand);
@@ -488,7 +493,15 @@ RunSummary Simulation::run() {
   const long first = step_;
   const bool write_ckpt = case_.output.boolean("checkpoint");
 
-  if (opt_.restart.empty()) write_outputs(false);
+  if (opt_.restart.empty()) {
+    // The step-0 snapshot shows the initial pressure and sound speed, and the first step
+    // size needs them: evaluate the initial state once.
+    if (first_step_ && !initial_evaluated_) {
+      evaluate(time_, 0.0);
+      initial_evaluated_ = true;
+    }
+    write_outputs(false);
+  }
   auto finished = [&] {
     if (end_step_ >= 0) return step_ >= end_step_;
     // Done when the time left is a rounding error of the last step.

@@ -62,6 +62,16 @@ class KernelTable {
     return w * hd;
   }
 
+  // The unscaled shape w(q) and dw(q)/q for 0 <= q < support() (the caller checks q):
+  // fill_block() scales by 1/h^dim itself, once per block when h is uniform.
+  inline double shape(double q, double& gq) const {
+    const double s = q * inv_dq_;
+    const auto k = static_cast<std::size_t>(s);
+    const double f = s - static_cast<double>(k);
+    gq = gq_[k] + f * (gq_[k + 1] - gq_[k]);
+    return w_[k] + f * (w_[k + 1] - w_[k]);
+  }
+
  private:
   int dim_ = 3;
   double kappa_ = 2.0;

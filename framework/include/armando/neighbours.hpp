@@ -18,6 +18,9 @@ struct NeighbourBlock {
   std::vector<double> dx, dy, dz, r, w, gx, gy, gz;
   void clear() { n = 0; }
   void reserve(std::size_t k);
+  // Make room for k entries (n is kept): fill_block() sizes a block once per candidate list
+  // and then writes the arrays directly.
+  void ensure(std::size_t k);
   void push(Index jj, double ddx, double ddy, double ddz, double rr, double ww, double g);
 };
 
