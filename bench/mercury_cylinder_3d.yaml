@@ -8,8 +8,11 @@
 #   nxy = 32: dx = 6.25e-4      -> ~208,000   (this file)
 # e.g.  armando run bench/mercury_cylinder_3d.yaml --set particles.0.dx=1.0e-3 --steps 20
 # Shock (Mie-Grueneisen) EOS of mercury with a -1.5 bar cavitation limit; Gaussian-heated core
-# e0 = 27,800 J/kg on the axis (sigma 2.5 mm). dt = 2e-7 s is under the CFL limit
-# 0.3 h / c0 at every nxy up to 64 (h / c0 = 2.01 * 3.1e-4 / 1490 = 4.2e-7 s at nxy = 64).
+# e0 = 27,800 J/kg on the axis (sigma 2.5 mm). dt = 2e-7 s fixed, as the issue asks: under the
+# Courant limit 0.3 h / c0 (2.5e-7 s at nxy = 32), but from nxy = 32 on the run warns that it
+# exceeds the force condition 0.25 sqrt(h / |a|) of the initial thermal-shock acceleration
+# (1.5e-7 s at nxy = 32, 9e-8 s at nxy = 54): fine for timing a few steps, use time.dt: 0
+# for physics at those sizes.
 name: mercury_cylinder_3d
 dimension: 3
 kernel: cubic_spline
