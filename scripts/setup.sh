@@ -17,13 +17,15 @@ for a in "$@"; do
   esac
 done
 
+# python3-paraview (pvpython, XDMF reader) also gives /usr/bin/python3 VTK's modules; it
+# conflicts with python3-vtk9, so that one is not listed.
 packages=(
   build-essential cmake ninja-build pkg-config git
   libeigen3-dev libyaml-cpp-dev libhdf5-dev hdf5-tools libspdlog-dev libfmt-dev
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-numpy python3-matplotlib python3-h5py python3-yaml
-  python3-vtk9 python3-paraview gmsh
+  python3-paraview gmsh
 )
 
 missing=()

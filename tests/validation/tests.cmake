@@ -61,4 +61,7 @@ add_test(NAME validation_report
                  --no-run --runs "${_valout}" --out "${_valout}/report")
 set_tests_properties(validation_report PROPERTIES
   FIXTURES_REQUIRED "sod_run" LABELS validation-quick TIMEOUT 300
+  # When the slow Sedov run is part of the same ctest call, wait for it (DEPENDS orders
+  # without pulling it into a quick run): a half-finished run would be read as a failure.
+  DEPENDS "validation_sedov2d_run;validation_sedov2d_compare"
   ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg")
