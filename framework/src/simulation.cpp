@@ -53,7 +53,27 @@ std::shared_ptr<Base> build(const Case& c, const ModelChoice& m, Registry& reg) 
 struct Scratch {
   std::vector<Index> cand;
   NeighbourBlock block;
+  double pairs = 0;  // neighbour pairs visited (whole numbers: the sum is exact)
 };
+
+// Visit particles [0, n) in parallel, each with its whole neighbour block. Dynamic chunks
+// balance walls and free-surface particles (fewer neighbours) against the bulk; each
+// particle's sums are the same whichever thread takes it.
+template <class Visit>
+void for_each_block(const NeighbourSearch& nnps, const ParticleSet& ps, const KernelTable& kt,
+                    std::vector<Scratch>& scratch, std::size_t n, Visit&& visit) {
+#pragma omp parallel
+  {
+    Scratch& s = scratch[static_cast<std::size_t>(omp_get_thread_num())];
+#pragma omp for schedule(dynamic, 64)
+    for (std::size_t i = 0; i < n; ++i) {
+      s.cand.clear();
+      nnps.candidates(ps, i, s.cand);
+      fill_block(ps, kt, i, s.cand, s.block);
+      visit(i, s.block, s);
+    }
+  }
+}
 
 }  // namespace
 
@@ -180,8 +200,6 @@ void Simulation::evaluate(double t, double dt) {
   rates_.resize(n_real);
   StepContext ctx{ps_, table_, eos_raw_, case_.dim, t, dt, step_};
 
-  // Pair passes: dynamic chunks balance walls and free-surface particles (fewer neighbours)
-  // against the bulk; each particle's sums are the same whichever thread takes it.
   const int nthreads = omp_get_max_threads();
   std::vector<Scratch> scratch(static_cast<std::size_t>(nthreads));
 
@@ -189,17 +207,10 @@ void Simulation::evaluate(double t, double dt) {
   if (density_->is_summation()) {
     t0 = Clock::now();
     std::vector<double> rho_new(n_real);
-#pragma omp parallel
-    {
-      Scratch& s = scratch[static_cast<std::size_t>(omp_get_thread_num())];
-#pragma omp for schedule(dynamic, 64)
-      for (std::size_t i = 0; i < n_real; ++i) {
-        s.cand.clear();
-        nnps_->candidates(ps_, i, s.cand);
-        fill_block(ps_, table_, i, s.cand, s.block);
-        rho_new[i] = density_->summation(i, s.block, ctx);
-      }
-    }
+    for_each_block(*nnps_, ps_, table_, scratch, n_real,
+                   [&](std::size_t i, const NeighbourBlock& b, Scratch&) {
+                     rho_new[i] = density_->summation(i, b, ctx);
+                   });
     for (std::size_t i = 0; i < n_real; ++i) ps_.rho[i] = rho_new[i];
     phases_.density += seconds_since(t0);
   }
@@ -235,58 +246,45 @@ void Simulation::evaluate(double t, double dt) {
 
   t0 = Clock::now();
   for (auto& term : terms_) term->begin(ctx);
-  if (uses_prepass_) {
-#pragma omp parallel
-    {
-      Scratch& s = scratch[static_cast<std::size_t>(omp_get_thread_num())];
-#pragma omp for schedule(dynamic, 64)
-      for (std::size_t i = 0; i < n_all; ++i) {
-        s.cand.clear();
-        nnps_->candidates(ps_, i, s.cand);
-        fill_block(ps_, table_, i, s.cand, s.block);
-        for (auto& term : terms_)
-          if (term->needs_prepass()) term->prepass(i, s.block, ctx);
-      }
-    }
-  }
+  if (uses_prepass_)
+    for_each_block(*nnps_, ps_, table_, scratch, n_all,
+                   [&](std::size_t i, const NeighbourBlock& b, Scratch&) {
+                     for (auto& term : terms_)
+                       if (term->needs_prepass()) term->prepass(i, b, ctx);
+                   });
 
   // Pass 2: pair terms and the continuity density rate, gathered per particle.
   const bool rate_density = !density_->is_summation();
   const DensityScheme* continuity = density_.get();
-  double pairs = 0;
-#pragma omp parallel reduction(+ : pairs)
-  {
-    Scratch& s = scratch[static_cast<std::size_t>(omp_get_thread_num())];
-#pragma omp for schedule(dynamic, 64)
-    for (std::size_t i = 0; i < n_real; ++i) {
-      s.cand.clear();
-      nnps_->candidates(ps_, i, s.cand);
-      fill_block(ps_, table_, i, s.cand, s.block);
-      pairs += static_cast<double>(s.block.n);
-      ParticleRates r;
-      for (const auto& term : terms_)
-        if (term->pairwise()) term->accumulate(i, s.block, ctx, r);
-      if (rate_density) {
-        r.drhodt = continuity->rate(i, s.block, ctx);
-      } else if (need_rate_for_h_) {
-        // dh/dt needs drho/dt even when density comes from summation: continuity estimate.
-        double d = 0;
-        for (std::size_t k = 0; k < s.block.n; ++k) {
-          const Index j = s.block.j[k];
-          d += ps_.m[j] * ((ps_.v[0][i] - ps_.v[0][j]) * s.block.gx[k] +
-                           (ps_.v[1][i] - ps_.v[1][j]) * s.block.gy[k] +
-                           (ps_.v[2][i] - ps_.v[2][j]) * s.block.gz[k]);
-        }
-        r.drhodt = d;
+  for (auto& sc : scratch) sc.pairs = 0;
+  for_each_block(*nnps_, ps_, table_, scratch, n_real,
+                 [&](std::size_t i, const NeighbourBlock& b, Scratch& s) {
+    s.pairs += static_cast<double>(b.n);
+    ParticleRates r;
+    for (const auto& term : terms_)
+      if (term->pairwise()) term->accumulate(i, b, ctx, r);
+    if (rate_density) {
+      r.drhodt = continuity->rate(i, b, ctx);
+    } else if (need_rate_for_h_) {
+      // dh/dt needs drho/dt even when density comes from summation: continuity estimate.
+      double d = 0;
+      for (std::size_t k = 0; k < b.n; ++k) {
+        const Index j = b.j[k];
+        d += ps_.m[j] * ((ps_.v[0][i] - ps_.v[0][j]) * b.gx[k] +
+                         (ps_.v[1][i] - ps_.v[1][j]) * b.gy[k] +
+                         (ps_.v[2][i] - ps_.v[2][j]) * b.gz[k]);
       }
-      for (int k = 0; k < 3; ++k) {
-        rates_.a[k][i] = r.a[k];
-        rates_.xsph[k][i] = r.xsph[k];
-      }
-      rates_.dedt[i] = r.dedt;
-      rates_.drhodt[i] = r.drhodt;
+      r.drhodt = d;
     }
-  }
+    for (int k = 0; k < 3; ++k) {
+      rates_.a[k][i] = r.a[k];
+      rates_.xsph[k][i] = r.xsph[k];
+    }
+    rates_.dedt[i] = r.dedt;
+    rates_.drhodt[i] = r.drhodt;
+  });
+  double pairs = 0;
+  for (const auto& sc : scratch) pairs += sc.pairs;
   pair_count_ += pairs;
   for (const auto& term : terms_)
     if (!term->pairwise()) term->apply(ctx, rates_);
