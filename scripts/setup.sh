@@ -20,7 +20,7 @@ done
 # python3-paraview (pvpython, XDMF reader) also gives /usr/bin/python3 VTK's modules; it
 # conflicts with python3-vtk9, so that one is not listed.
 packages=(
-  build-essential cmake ninja-build pkg-config git
+  build-essential cmake ninja-build pkg-config git clang-format
   libeigen3-dev libyaml-cpp-dev libhdf5-dev hdf5-tools libspdlog-dev libfmt-dev
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev
   libgtest-dev libgmock-dev libbenchmark-dev

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Runs every test: the GoogleTest/CTest suite (unit, integration, validation-quick) and the
-# check that docs/plugins.md matches the plugins' declared parameters.
+# checks that docs/plugins.md matches the plugins' declared parameters and that the C++
+# sources are clang-formatted.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 if [ ! -x build/bin/armando ]; then
@@ -9,4 +10,5 @@ if [ ! -x build/bin/armando ]; then
 fi
 cmake --build build -j "$(nproc)"
 scripts/check_docs.sh
+scripts/check_format.sh
 ctest --test-dir build --output-on-failure -j "$(nproc)" --timeout 600

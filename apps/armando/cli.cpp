@@ -3,12 +3,11 @@
 #include <spdlog/sinks/basic_file_sink.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
+#include <yaml-cpp/yaml.h>
 
 #include <cstring>
 #include <exception>
 #include <new>
-
-#include <yaml-cpp/yaml.h>
 
 #include "armando/error.hpp"
 

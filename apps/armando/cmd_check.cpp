@@ -24,13 +24,17 @@ int cmd_check(int argc, char** argv) {
     bool print = false;
     for (int i = 1; i < argc; ++i) {
       const std::string a = argv[i];
-      if (a == "--print") print = true;
+      if (a == "--print")
+        print = true;
       else if (a == "--set") {
         if (i + 1 >= argc) throw InputError("--set needs KEY=VALUE");
         sets.push_back(argv[++i]);
-      } else if (!a.empty() && a[0] == '-') throw InputError("check: unknown option '" + a + "'");
-      else if (file.empty()) file = a;
-      else throw InputError("check: more than one case file given");
+      } else if (!a.empty() && a[0] == '-')
+        throw InputError("check: unknown option '" + a + "'");
+      else if (file.empty())
+        file = a;
+      else
+        throw InputError("check: more than one case file given");
     }
     if (file.empty()) throw InputError("check: no case file given (armando check CASE.yaml)");
     const Case c = load_case(file, sets, global_registry());

@@ -22,8 +22,10 @@ int cmd_plugins(int argc, char** argv) {
     PluginLoader extra(reg);
     for (int i = 1; i < argc; ++i) {
       const std::string a = argv[i];
-      if (a == "--plugin" && i + 1 < argc) extra.load_library(argv[++i]);
-      else throw InputError("plugins: unknown argument '" + a + "'");
+      if (a == "--plugin" && i + 1 < argc)
+        extra.load_library(argv[++i]);
+      else
+        throw InputError("plugins: unknown argument '" + a + "'");
     }
     for (const auto* e : reg.all())
       std::printf("%-32s %s  %s\n", (e->category + "/" + e->name).c_str(), e->library.c_str(),

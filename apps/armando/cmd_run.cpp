@@ -53,7 +53,8 @@ int cmd_run(int argc, char** argv) {
         if (i + 1 >= argc) throw InputError(std::string(opt) + " needs a value");
         return argv[++i];
       };
-      if (a == "--output" || a == "-o") output = value("--output");
+      if (a == "--output" || a == "-o")
+        output = value("--output");
       else if (a == "--steps") {
         const std::string v = value("--steps");
         try {
@@ -63,14 +64,22 @@ int cmd_run(int argc, char** argv) {
         } catch (...) {
           throw InputError("--steps needs a whole number >= 0, got '" + v + "'");
         }
-      } else if (a == "--set") sets.push_back(value("--set"));
-      else if (a.rfind("--set=", 0) == 0) sets.push_back(a.substr(6));
-      else if (a == "--summary-json") summary = value("--summary-json");
-      else if (a == "--restart") restart = value("--restart");
-      else if (a == "--quiet" || a == "-q") quiet = true;
-      else if (!a.empty() && a[0] == '-') throw InputError("run: unknown option '" + a + "' (see armando run --help)");
-      else if (case_file.empty()) case_file = a;
-      else throw InputError("run: more than one case file given ('" + case_file + "', '" + a + "')");
+      } else if (a == "--set")
+        sets.push_back(value("--set"));
+      else if (a.rfind("--set=", 0) == 0)
+        sets.push_back(a.substr(6));
+      else if (a == "--summary-json")
+        summary = value("--summary-json");
+      else if (a == "--restart")
+        restart = value("--restart");
+      else if (a == "--quiet" || a == "-q")
+        quiet = true;
+      else if (!a.empty() && a[0] == '-')
+        throw InputError("run: unknown option '" + a + "' (see armando run --help)");
+      else if (case_file.empty())
+        case_file = a;
+      else
+        throw InputError("run: more than one case file given ('" + case_file + "', '" + a + "')");
     }
     if (case_file.empty()) throw InputError("run: no case file given (armando run CASE.yaml)");
 
@@ -89,14 +98,16 @@ int cmd_run(int argc, char** argv) {
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
     const RunSummary s = sim.run();
-    spdlog::info("done: {} steps in {:.3f} s, {:.4g} particle-steps/s, {:.4g} pairs/s, "
-                 "{:.1f} neighbours, peak memory {:.1f} MiB",
-                 s.steps, s.wall_s, s.particle_steps_per_s, s.pairs_per_s, s.mean_neighbours,
-                 static_cast<double>(s.peak_rss_bytes) / 1048576.0);
-    spdlog::info("phases [s]: neighbours {:.3f}, density {:.3f}, eos {:.3f}, forces {:.3f}, "
-                 "integration {:.3f}, boundaries {:.3f}, sources {:.3f}, output {:.3f}",
-                 s.phases.neighbours, s.phases.density, s.phases.eos, s.phases.forces,
-                 s.phases.integration, s.phases.boundaries, s.phases.sources, s.phases.output);
+    spdlog::info(
+        "done: {} steps in {:.3f} s, {:.4g} particle-steps/s, {:.4g} pairs/s, "
+        "{:.1f} neighbours, peak memory {:.1f} MiB",
+        s.steps, s.wall_s, s.particle_steps_per_s, s.pairs_per_s, s.mean_neighbours,
+        static_cast<double>(s.peak_rss_bytes) / 1048576.0);
+    spdlog::info(
+        "phases [s]: neighbours {:.3f}, density {:.3f}, eos {:.3f}, forces {:.3f}, "
+        "integration {:.3f}, boundaries {:.3f}, sources {:.3f}, output {:.3f}",
+        s.phases.neighbours, s.phases.density, s.phases.eos, s.phases.forces, s.phases.integration,
+        s.phases.boundaries, s.phases.sources, s.phases.output);
     if (!summary.empty()) write_file_atomic(summary, s.to_json());
     std::printf("output written to %s\n", sim.output_dir().string().c_str());
     return exit_ok;

@@ -46,8 +46,8 @@ int main(int argc, char** argv) {
     const char* name;
     int (*fn)(int, char**);
   };
-  const Sub subs[] = {{"run", cmd_run},         {"check", cmd_check}, {"plugins", cmd_plugins},
-                      {"describe", cmd_describe}, {"eos", cmd_eos},   {"spray", cmd_spray}};
+  const Sub subs[] = {{"run", cmd_run},           {"check", cmd_check}, {"plugins", cmd_plugins},
+                      {"describe", cmd_describe}, {"eos", cmd_eos},     {"spray", cmd_spray}};
   for (const auto& s : subs)
     if (cmd == s.name) return s.fn(argc - 1, argv + 1);
   std::string msg = "unknown command '" + cmd + "'";

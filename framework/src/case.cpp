@@ -54,7 +54,8 @@ const std::vector<ParamSpec>& region_parameters() {
           .def("cell"),
       ParamSpec::reals("min", "m", "box: lower corner").def(std::vector<double>{}),
       ParamSpec::reals("max", "m", "box: upper corner").def(std::vector<double>{}),
-      ParamSpec::reals("centre", "m", "sphere centre, cylinder base centre").def(std::vector<double>{}),
+      ParamSpec::reals("centre", "m", "sphere centre, cylinder base centre")
+          .def(std::vector<double>{}),
       ParamSpec::reals("axis", "m", "cylinder axis vector (its length is ignored)")
           .def(std::vector<double>{0, 0, 1}),
       ParamSpec::real("radius", "m", "sphere or cylinder radius").def(0.0).at_least(0.0),
@@ -71,20 +72,20 @@ const std::vector<ParamSpec>& region_parameters() {
       ParamSpec::real("mass", "kg", "particle mass; 0 = rho dx^dim").def(0.0).at_least(0.0),
       ParamSpec::real("e", "J/kg", "initial specific internal energy").def(0.0),
       ParamSpec::reals("v", "m/s", "initial velocity").def(std::vector<double>{}),
-      ParamSpec::real("temperature_rise", "K", "uniform heating, e += specific_heat * dT")
-          .def(0.0),
+      ParamSpec::real("temperature_rise", "K", "uniform heating, e += specific_heat * dT").def(0.0),
       ParamSpec::real("heat_peak_e", "J/kg", "Gaussian heating: peak specific energy added")
           .def(0.0),
       ParamSpec::real("heat_peak_temperature", "K", "Gaussian heating: peak temperature rise")
           .def(0.0),
-      ParamSpec::real("heat_sigma", "m", "Gaussian heating: standard deviation").def(0.0).at_least(0.0),
+      ParamSpec::real("heat_sigma", "m", "Gaussian heating: standard deviation")
+          .def(0.0)
+          .at_least(0.0),
       ParamSpec::reals("heat_centre", "m", "Gaussian heating: centre").def(std::vector<double>{}),
       ParamSpec::reals("heat_axis", "m",
                        "Gaussian heating: if given, distance is measured from this axis "
                        "through heat_centre (a heated core)")
           .def(std::vector<double>{}),
-      ParamSpec::boolean("exclusive", "skip points that an earlier region already holds")
-          .def(true),
+      ParamSpec::boolean("exclusive", "skip points that an earlier region already holds").def(true),
   };
   return s;
 }
@@ -112,17 +113,17 @@ SourceLocation loc(const YAML::Node& n, const fs::path& file) {
 }
 
 const std::vector<std::string>& top_level_keys() {
-  static const std::vector<std::string> k = {
-      "name",       "dimension", "plugins", "kernel",     "nnps",      "density",
-      "smoothing",  "integrator", "time",   "materials",  "particles", "terms",
-      "boundaries", "sources",   "output",  "description"};
+  static const std::vector<std::string> k = {"name",       "dimension", "plugins",   "kernel",
+                                             "nnps",       "density",   "smoothing", "integrator",
+                                             "time",       "materials", "particles", "terms",
+                                             "boundaries", "sources",   "output",    "description"};
   return k;
 }
 
 // A model section: a map with `type:` (or a bare name) plus the model's parameters.
-ModelChoice read_model(const YAML::Node& node, const std::string& category,
-                       const std::string& path, const std::string& fallback, const Case& c,
-                       const Registry& reg, const std::string& type_key = "type",
+ModelChoice read_model(const YAML::Node& node, const std::string& category, const std::string& path,
+                       const std::string& fallback, const Case& c, const Registry& reg,
+                       const std::string& type_key = "type",
                        const std::vector<std::string>& extra_ignore = {}) {
   ModelChoice m;
   m.path = path;
@@ -145,8 +146,8 @@ ModelChoice read_model(const YAML::Node& node, const std::string& category,
     }
     params = node;
   } else {
-    throw InputError(m.where, path + " must be a " + category + " name or a map with '" +
-                                  type_key + ":'");
+    throw InputError(m.where,
+                     path + " must be a " + category + " name or a map with '" + type_key + ":'");
   }
   const Registry::Entry& e = reg.find(category, m.type, m.where.str());
   std::vector<std::string> ignore = {type_key};
@@ -265,8 +266,8 @@ void fill_case(Case& c, Registry& reg) {
     if (!ws.IsSequence()) throw InputError(loc(ws, c.file), "output.writers must be a list");
     for (std::size_t i = 0; i < ws.size(); ++i) {
       WriterChoice w;
-      w.model = read_model(ws[i], "writer", "output.writers[" + std::to_string(i) + "]", "", c,
-                           reg, "type", {"every", "fields"});
+      w.model = read_model(ws[i], "writer", "output.writers[" + std::to_string(i) + "]", "", c, reg,
+                           "type", {"every", "fields"});
       if (ws[i].IsMap() && ws[i]["every"]) {
         try {
           w.every = ws[i]["every"].as<long>();
@@ -441,9 +442,11 @@ std::string Case::resolved_yaml() const {
     for (const auto& p : plugin_files) out << p;
     out << YAML::EndSeq;
   }
-  const std::pair<const char*, const ModelChoice*> singles[] = {
-      {"kernel", &kernel}, {"nnps", &nnps}, {"density", &density},
-      {"smoothing", &smoothing}, {"integrator", &integrator}};
+  const std::pair<const char*, const ModelChoice*> singles[] = {{"kernel", &kernel},
+                                                                {"nnps", &nnps},
+                                                                {"density", &density},
+                                                                {"smoothing", &smoothing},
+                                                                {"integrator", &integrator}};
   for (const auto& [k, m] : singles) {
     out << YAML::Key << k << YAML::Value;
     emit_model(out, "type", *m);

@@ -5,13 +5,9 @@
 
 namespace armando {
 
-double Kernel::W(double r, double h) const {
-  return w(r / h) / std::pow(h, dim_);
-}
+double Kernel::W(double r, double h) const { return w(r / h) / std::pow(h, dim_); }
 
-double Kernel::dWdr(double r, double h) const {
-  return dw(r / h) / std::pow(h, dim_ + 1);
-}
+double Kernel::dWdr(double r, double h) const { return dw(r / h) / std::pow(h, dim_ + 1); }
 
 KernelTable::KernelTable(const Kernel& k, int samples) : dim_(k.dim()), kappa_(k.support()) {
   if (samples < 16) throw std::invalid_argument("KernelTable needs at least 16 samples");

@@ -10,12 +10,18 @@ namespace armando {
 
 const char* to_string(ParamType t) {
   switch (t) {
-    case ParamType::real: return "real";
-    case ParamType::integer: return "integer";
-    case ParamType::boolean: return "bool";
-    case ParamType::string: return "string";
-    case ParamType::real_list: return "list of reals";
-    case ParamType::string_list: return "list of strings";
+    case ParamType::real:
+      return "real";
+    case ParamType::integer:
+      return "integer";
+    case ParamType::boolean:
+      return "bool";
+    case ParamType::string:
+      return "string";
+    case ParamType::real_list:
+      return "list of reals";
+    case ParamType::string_list:
+      return "list of strings";
   }
   return "?";
 }
@@ -84,8 +90,7 @@ ParamSpec ParamSpec::choice(std::string name, std::vector<std::string> choices, 
   s.choices = std::move(choices);
   return s;
 }
-ParamSpec ParamSpec::reals(std::string name, std::string unit, std::string doc,
-                           std::size_t size) {
+ParamSpec ParamSpec::reals(std::string name, std::string unit, std::string doc, std::size_t size) {
   ParamSpec s = real(std::move(name), std::move(unit), std::move(doc));
   s.type = ParamType::real_list;
   s.list_size = size;
@@ -219,8 +224,8 @@ void check_range(const ParamSpec& s, double v, const SourceLocation& where,
 ParamValue convert_scalar(const ParamSpec& s, const std::string& text, const SourceLocation& where,
                           const std::string& what) {
   auto bad = [&](const char* expect) {
-    return InputError(where, what + ": '" + s.name + "' must be " + expect + ", got '" + text +
-                                 "'");
+    return InputError(where,
+                      what + ": '" + s.name + "' must be " + expect + ", got '" + text + "'");
   };
   switch (s.type) {
     case ParamType::real: {
@@ -307,22 +312,24 @@ Params Params::from_yaml(const YAML::Node& node, const std::vector<ParamSpec>& s
           ParamSpec one = *spec;
           one.type = ParamType::real;
           for (const auto& e : val) {
-            if (!e.IsScalar()) throw InputError(loc_of(e, file), what + ": '" + key + "' entries must be numbers");
+            if (!e.IsScalar())
+              throw InputError(loc_of(e, file), what + ": '" + key + "' entries must be numbers");
             a.push_back(std::get<double>(convert_scalar(one, e.Scalar(), loc_of(e, file), what)));
           }
           out.values_[key] = a;
         } else {
           std::vector<std::string> a;
           for (const auto& e : val) {
-            if (!e.IsScalar()) throw InputError(loc_of(e, file), what + ": '" + key + "' entries must be names");
+            if (!e.IsScalar())
+              throw InputError(loc_of(e, file), what + ": '" + key + "' entries must be names");
             a.push_back(e.Scalar());
           }
           out.values_[key] = a;
         }
       } else {
         if (!val.IsScalar())
-          throw InputError(vloc, what + ": '" + key + "' must be a single " +
-                                     to_string(spec->type) + " value");
+          throw InputError(
+              vloc, what + ": '" + key + "' must be a single " + to_string(spec->type) + " value");
         out.values_[key] = convert_scalar(*spec, val.Scalar(), vloc, what);
       }
     }
@@ -330,8 +337,8 @@ Params Params::from_yaml(const YAML::Node& node, const std::vector<ParamSpec>& s
   for (const auto& s : specs) {
     if (seen.count(s.name)) continue;
     if (s.required())
-      throw InputError(out.where_model_, what + " needs parameter '" + s.name + "' (" +
-                                             s.doc + (s.unit.empty() ? "" : ", " + s.unit) + ")");
+      throw InputError(out.where_model_, what + " needs parameter '" + s.name + "' (" + s.doc +
+                                             (s.unit.empty() ? "" : ", " + s.unit) + ")");
     out.values_[s.name] = *s.default_value;
   }
   return out;

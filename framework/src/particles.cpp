@@ -58,8 +58,8 @@ std::size_t ParticleSet::add_real() {
   return i;
 }
 
-ExtraField& ParticleSet::add_field(const std::string& name, int components,
-                                   const std::string& unit, bool checkpoint, bool output) {
+ExtraField& ParticleSet::add_field(const std::string& name, int components, const std::string& unit,
+                                   bool checkpoint, bool output) {
   auto it = extras_.find(name);
   if (it != extras_.end()) {
     if (it->second.components != components)

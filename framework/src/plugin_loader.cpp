@@ -70,16 +70,15 @@ void PluginLoader::load_folder(const fs::path& dir) {
 
 void PluginLoader::load_library(const fs::path& file) {
   std::error_code ec;
-  if (!fs::exists(file, ec))
-    throw InputError("plugin library " + file.string() + " not found");
+  if (!fs::exists(file, ec)) throw InputError("plugin library " + file.string() + " not found");
   const fs::path canon = fs::canonical(file, ec);
   if (std::find(loaded_.begin(), loaded_.end(), canon) != loaded_.end()) return;
 
   void* handle = dlopen(canon.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!handle) {
     const char* err = dlerror();
-    throw InputError("plugin library " + file.string() + " cannot be loaded: " +
-                     (err ? err : "unknown error"));
+    throw InputError("plugin library " + file.string() +
+                     " cannot be loaded: " + (err ? err : "unknown error"));
   }
   using AbiFn = int (*)();
   using RegFn = void (*)(Registry&);

@@ -5,9 +5,9 @@
 namespace armando {
 
 const std::vector<std::string>& Registry::categories() {
-  static const std::vector<std::string> c = {"kernel",  "eos",      "density",    "nnps",
-                                             "term",    "integrator", "smoothing", "boundary",
-                                             "source",  "writer"};
+  static const std::vector<std::string> c = {"kernel", "eos",        "density",   "nnps",
+                                             "term",   "integrator", "smoothing", "boundary",
+                                             "source", "writer"};
   return c;
 }
 
@@ -42,8 +42,8 @@ const Registry::Entry& Registry::find(const std::string& category, const std::st
     if (it != c->second.end()) return it->second;
   }
   const auto known = names(category);
-  std::string msg = (where.empty() ? "" : where + ": ") + category + " '" + name +
-                    "' is not a known " + category;
+  std::string msg =
+      (where.empty() ? "" : where + ": ") + category + " '" + name + "' is not a known " + category;
   const std::string near = nearest_match(name, known);
   if (!near.empty()) msg += "; did you mean '" + near + "'?";
   msg += known.empty() ? " (no " + category + " plugin is loaded)" : " known: " + join(known);

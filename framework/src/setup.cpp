@@ -105,7 +105,8 @@ ParticleSet make_particles(const Case& c, const std::vector<std::shared_ptr<Eos>
       mat = c.material_index(r.string("material"), SourceLocation{c.file.string(), 0, 0});
     else if (c.materials.size() > 1 && shape != "file")
       r.fail("material", "name the region's material (the case defines several)");
-    const double rho0 = r.real("rho") > 0 ? r.real("rho") : eos[static_cast<std::size_t>(mat)]->reference_density();
+    const double rho0 =
+        r.real("rho") > 0 ? r.real("rho") : eos[static_cast<std::size_t>(mat)]->reference_density();
 
     if (shape == "file" || shape == "mesh") {
       if (r.string("path").empty()) r.fail("path", "a " + shape + " region needs path");
@@ -128,7 +129,8 @@ ParticleSet make_particles(const Case& c, const std::vector<std::shared_ptr<Eos>
           for (long ix = 0; ix < n[0]; ++ix) {
             const std::array<long, 3> idx{ix, iy, iz};
             Vec p{0, 0, 0};
-            for (int k = 0; k < dim; ++k) p[k] = s.lo[k] + (static_cast<double>(idx[k]) + half) * dx;
+            for (int k = 0; k < dim; ++k)
+              p[k] = s.lo[k] + (static_cast<double>(idx[k]) + half) * dx;
             if (!s.inside(p)) continue;
             bool taken = false;
             if (exclusive)

@@ -10,9 +10,9 @@ namespace armando {
 namespace {
 
 // Append the real particles of `src` to `ps`, mapping material names onto the case's.
-void append_particles(ParticleSet& ps, const ParticleSet& src, const std::vector<std::string>& names,
-                      const Case& c, int region_material, bool keep_file_material,
-                      const std::filesystem::path& path) {
+void append_particles(ParticleSet& ps, const ParticleSet& src,
+                      const std::vector<std::string>& names, const Case& c, int region_material,
+                      bool keep_file_material, const std::filesystem::path& path) {
   if (src.dim != ps.dim)
     throw InputError("particle file " + path.string() + " is " + std::to_string(src.dim) +
                      "D but the case is " + std::to_string(ps.dim) + "D");
@@ -50,8 +50,10 @@ void load_external(const std::string& shape, const std::filesystem::path& path, 
     const double dx = r.real("dx");
     for (std::size_t i = ps.size() - src.n_real; i < ps.size(); ++i) {
       if (r.real("rho") > 0 || !(ps.rho[i] > 0)) ps.rho[i] = rho0;
-      if (r.real("h") > 0) ps.h[i] = r.real("h");
-      else if (dx > 0 && r.given("h_factor")) ps.h[i] = r.real("h_factor") * dx;
+      if (r.real("h") > 0)
+        ps.h[i] = r.real("h");
+      else if (dx > 0 && r.given("h_factor"))
+        ps.h[i] = r.real("h_factor") * dx;
       if (!(ps.h[i] > 0)) r.fail("h", "the particle file holds no smoothing length; give h or dx");
       if (r.real("mass") > 0) ps.m[i] = r.real("mass");
       if (!(ps.m[i] > 0)) r.fail("mass", "the particle file holds no mass; give mass");
@@ -71,12 +73,13 @@ void load_external(const std::string& shape, const std::filesystem::path& path, 
   o.rho0 = rho0;
   o.h_factor = r.real("h") > 0 ? r.real("h") / o.dx : r.real("h_factor");
   o.material = material;
-  o.offset = r.string("offset") == "node" ? geometry::LatticeOffset::node
-                                          : geometry::LatticeOffset::cell;
+  o.offset =
+      r.string("offset") == "node" ? geometry::LatticeOffset::node : geometry::LatticeOffset::cell;
   const geometry::SprayResult res = geometry::spray(mesh, o);
   append_particles(ps, res.particles, {}, c, material, false, path);
   if (r.real("mass") > 0)
-    for (std::size_t i = ps.size() - res.particles.n_real; i < ps.size(); ++i) ps.m[i] = r.real("mass");
+    for (std::size_t i = ps.size() - res.particles.n_real; i < ps.size(); ++i)
+      ps.m[i] = r.real("mass");
 }
 
 }  // namespace armando

@@ -79,8 +79,7 @@ void for_each_block(const NeighbourSearch& nnps, const ParticleSet& ps, const Ke
 
 void Simulation::request_stop() { g_stop = true; }
 
-Simulation::Simulation(const Case& c, Registry& reg, const RunOptions& opt)
-    : case_(c), opt_(opt) {
+Simulation::Simulation(const Case& c, Registry& reg, const RunOptions& opt) : case_(c), opt_(opt) {
   kernel_ = build<Kernel>(c, c.kernel, reg);
   table_ = KernelTable(*kernel_);
   nnps_ = build<NeighbourSearch>(c, c.nnps, reg);
@@ -129,8 +128,7 @@ Simulation::Simulation(const Case& c, Registry& reg, const RunOptions& opt)
       have_next_dt_ = true;
     }
     if (tp.real("dt") > 0) dt_ = tp.real("dt");
-    spdlog::info("restarting from {} at step {}, t = {:.6g} s", opt.restart.string(), step_,
-                 time_);
+    spdlog::info("restarting from {} at step {}, t = {:.6g} s", opt.restart.string(), step_, time_);
   } else {
     ps_ = make_particles(c, eos_);
     for (auto& b : boundaries_) b->setup(ps_);
@@ -171,7 +169,8 @@ Simulation::Simulation(const Case& c, Registry& reg, const RunOptions& opt)
   // The force condition of the CFL rule reads the last rates: restore them bit for bit.
   for (int k = 0; k < 3; ++k) {
     const std::string a = "rates.a" + std::to_string(k);
-    if (restored_rates_.count(a) && restored_rates_[a].size() == ps_.n_real) rates_.a[k] = restored_rates_[a];
+    if (restored_rates_.count(a) && restored_rates_[a].size() == ps_.n_real)
+      rates_.a[k] = restored_rates_[a];
   }
   restored_rates_.clear();
 }
@@ -229,8 +228,8 @@ void Simulation::evaluate(double t, double dt) {
 #pragma omp parallel for schedule(static)
     for (std::size_t k = 0; k < nchunks; ++k) {
       const std::size_t b = k * chunk, e = std::min(idx.size(), b + chunk);
-      eos_[mi]->compute(std::span<const Index>(idx.data() + b, e - b), ps_.rho.data(),
-                        ps_.e.data(), ps_.p.data(), ps_.c.data());
+      eos_[mi]->compute(std::span<const Index>(idx.data() + b, e - b), ps_.rho.data(), ps_.e.data(),
+                        ps_.p.data(), ps_.c.data());
     }
   }
   phases_.eos += seconds_since(t0);
@@ -259,30 +258,31 @@ void Simulation::evaluate(double t, double dt) {
   for (auto& sc : scratch) sc.pairs = 0;
   for_each_block(*nnps_, ps_, table_, scratch, n_real,
                  [&](std::size_t i, const NeighbourBlock& b, Scratch& s) {
-    s.pairs += static_cast<double>(b.n);
-    ParticleRates r;
-    for (const auto& term : terms_)
-      if (term->pairwise()) term->accumulate(i, b, ctx, r);
-    if (rate_density) {
-      r.drhodt = continuity->rate(i, b, ctx);
-    } else if (need_rate_for_h_) {
-      // dh/dt needs drho/dt even when density comes from summation: continuity estimate.
-      double d = 0;
-      for (std::size_t k = 0; k < b.n; ++k) {
-        const Index j = b.j[k];
-        d += ps_.m[j] * ((ps_.v[0][i] - ps_.v[0][j]) * b.gx[k] +
-                         (ps_.v[1][i] - ps_.v[1][j]) * b.gy[k] +
-                         (ps_.v[2][i] - ps_.v[2][j]) * b.gz[k]);
-      }
-      r.drhodt = d;
-    }
-    for (int k = 0; k < 3; ++k) {
-      rates_.a[k][i] = r.a[k];
-      rates_.xsph[k][i] = r.xsph[k];
-    }
-    rates_.dedt[i] = r.dedt;
-    rates_.drhodt[i] = r.drhodt;
-  });
+                   s.pairs += static_cast<double>(b.n);
+                   ParticleRates r;
+                   for (const auto& term : terms_)
+                     if (term->pairwise()) term->accumulate(i, b, ctx, r);
+                   if (rate_density) {
+                     r.drhodt = continuity->rate(i, b, ctx);
+                   } else if (need_rate_for_h_) {
+                     // dh/dt needs drho/dt even when density comes from summation: continuity
+                     // estimate.
+                     double d = 0;
+                     for (std::size_t k = 0; k < b.n; ++k) {
+                       const Index j = b.j[k];
+                       d += ps_.m[j] * ((ps_.v[0][i] - ps_.v[0][j]) * b.gx[k] +
+                                        (ps_.v[1][i] - ps_.v[1][j]) * b.gy[k] +
+                                        (ps_.v[2][i] - ps_.v[2][j]) * b.gz[k]);
+                     }
+                     r.drhodt = d;
+                   }
+                   for (int k = 0; k < 3; ++k) {
+                     rates_.a[k][i] = r.a[k];
+                     rates_.xsph[k][i] = r.xsph[k];
+                   }
+                   rates_.dedt[i] = r.dedt;
+                   rates_.drhodt[i] = r.drhodt;
+                 });
   double pairs = 0;
   for (const auto& sc : scratch) pairs += sc.pairs;
   pair_count_ += pairs;
@@ -316,8 +316,7 @@ double Simulation::choose_dt() {
     const double cs = ps_.c[i] + v;
     if (cs > 0) dt_min = std::min(dt_min, C * ps_.h[i] / cs);
     if (have_rates) {
-      const double a = std::sqrt(rates_.a[0][i] * rates_.a[0][i] +
-                                 rates_.a[1][i] * rates_.a[1][i] +
+      const double a = std::sqrt(rates_.a[0][i] * rates_.a[0][i] + rates_.a[1][i] * rates_.a[1][i] +
                                  rates_.a[2][i] * rates_.a[2][i]);
       if (a > 0) dt_min = std::min(dt_min, F * std::sqrt(ps_.h[i] / a));
     }
@@ -329,16 +328,18 @@ double Simulation::choose_dt() {
   const double fixed = case_.time.real("dt");
   if (fixed > 0) {
     if (std::isfinite(dt_min) && fixed > dt_min && !warned_cfl_) {
-      spdlog::warn("time.dt = {:.4g} s exceeds the CFL limit {:.4g} s (courant {}, force factor "
-                   "{}) at step {}; the run may become unstable",
-                   fixed, dt_min, C, F, step_);
+      spdlog::warn(
+          "time.dt = {:.4g} s exceeds the CFL limit {:.4g} s (courant {}, force factor "
+          "{}) at step {}; the run may become unstable",
+          fixed, dt_min, C, F, step_);
       warned_cfl_ = true;
     }
     return fixed;
   }
   if (!std::isfinite(dt_min) || dt_min <= 0)
-    throw RunError("cannot choose a time step: no sound speed or velocity sets a CFL limit "
-                   "(give time.dt)");
+    throw RunError(
+        "cannot choose a time step: no sound speed or velocity sets a CFL limit "
+        "(give time.dt)");
   if (end_time_ > 0 && time_ + dt_min > end_time_) dt_min = end_time_ - time_;
   return dt_min;
 }
@@ -386,8 +387,8 @@ void Simulation::check_state() const {
     }
     if (bad) {
       std::ostringstream o;
-      o << "step " << step_ << " (t = " << time_ << " s): particle " << ps_.id[i]
-        << " has " << bad << " = " << val
+      o << "step " << step_ << " (t = " << time_ << " s): particle " << ps_.id[i] << " has " << bad
+        << " = " << val
         << (std::string(bad) == "rho" && std::isfinite(val) ? " (density must stay positive)" : "")
         << "; the run is unstable — try a smaller time.dt (CFL) or more artificial viscosity";
       throw RunError(o.str());
@@ -422,9 +423,10 @@ void Simulation::advance() {
   t0 = Clock::now();
   integrator_->step(*this, time_, dt_, first_step_);
   const double total = seconds_since(t0);
-  const double inner = (phases_.neighbours - before.neighbours) + (phases_.density - before.density) +
-                       (phases_.eos - before.eos) + (phases_.forces - before.forces) +
-                       (phases_.boundaries - before.boundaries) + (phases_.sources - before.sources);
+  const double inner = (phases_.neighbours - before.neighbours) +
+                       (phases_.density - before.density) + (phases_.eos - before.eos) +
+                       (phases_.forces - before.forces) + (phases_.boundaries - before.boundaries) +
+                       (phases_.sources - before.sources);
   phases_.integration += std::max(0.0, total - inner);
   first_step_ = false;
   ++step_;
@@ -471,8 +473,8 @@ void Simulation::write_outputs(bool final_frame) {
   if (ps_.has_field("temperature")) {
     auto& T = ps_.field("temperature").data;
     for (std::size_t i = 0; i < ps_.n_real; ++i) {
-      const double cv = case_.materials[static_cast<std::size_t>(ps_.material[i])].props.real(
-          "specific_heat");
+      const double cv =
+          case_.materials[static_cast<std::size_t>(ps_.material[i])].props.real("specific_heat");
       T[i] = cv > 0 ? ps_.e[i] / cv : 0.0;
     }
   }
@@ -485,8 +487,8 @@ RunSummary Simulation::run() {
   const auto t_start = Clock::now();
   const long print_every_cfg = case_.time.integer("print_every");
   const long planned = end_step_ >= 0 ? end_step_ - step_ : 0;
-  const long print_every = print_every_cfg > 0 ? print_every_cfg
-                                               : std::max<long>(1, planned > 0 ? planned / 20 : 100);
+  const long print_every =
+      print_every_cfg > 0 ? print_every_cfg : std::max<long>(1, planned > 0 ? planned / 20 : 100);
   const bool tty = isatty(fileno(stderr)) != 0 && !opt_.quiet;
   const long first = step_;
   const bool write_ckpt = case_.output.boolean("checkpoint");
@@ -524,8 +526,10 @@ RunSummary Simulation::run() {
     const long done = step_ - first;
     if (step_ % print_every == 0 || last) {
       double eta = 0;
-      if (end_step_ >= 0 && done > 0) eta = elapsed / static_cast<double>(done) * static_cast<double>(end_step_ - step_);
-      else if (end_time_ > 0 && time_ > 0) eta = elapsed * (end_time_ - time_) / std::max(1e-300, time_);
+      if (end_step_ >= 0 && done > 0)
+        eta = elapsed / static_cast<double>(done) * static_cast<double>(end_step_ - step_);
+      else if (end_time_ > 0 && time_ > 0)
+        eta = elapsed * (end_time_ - time_) / std::max(1e-300, time_);
       if (tty) {
         std::fprintf(stderr, "\rstep %8ld  t = %.6e s  dt = %.3e s  ETA %7.1f s   ", step_, time_,
                      dt_, eta);
@@ -552,12 +556,14 @@ RunSummary Simulation::run() {
   s.particles = ps_.n_real;
   s.steps = step_ - first;
   s.wall_s = seconds_since(t_start);
-  s.ghosts = evaluations_ ? static_cast<std::size_t>(ghost_sum_ / static_cast<double>(evaluations_)) : 0;
+  s.ghosts =
+      evaluations_ ? static_cast<std::size_t>(ghost_sum_ / static_cast<double>(evaluations_)) : 0;
   s.particle_steps_per_s =
       s.wall_s > 0 ? static_cast<double>(s.particles) * static_cast<double>(s.steps) / s.wall_s : 0;
-  s.mean_neighbours = evaluations_ && s.particles
-                          ? pair_count_ / static_cast<double>(evaluations_) / static_cast<double>(s.particles)
-                          : 0;
+  s.mean_neighbours =
+      evaluations_ && s.particles
+          ? pair_count_ / static_cast<double>(evaluations_) / static_cast<double>(s.particles)
+          : 0;
   const double pair_time = phases_.forces + phases_.density;
   s.pairs_per_s = pair_time > 0 ? pair_count_ / s.wall_s : 0;
   rusage ru{};
@@ -565,8 +571,9 @@ RunSummary Simulation::run() {
   s.peak_rss_bytes = ru.ru_maxrss * 1024L;
   s.final_time = time_;
   s.phases = phases_;
-  if (g_stop) throw RunError("stopped by signal at step " + std::to_string(step_) +
-                             " (checkpoint written; continue with --restart)");
+  if (g_stop)
+    throw RunError("stopped by signal at step " + std::to_string(step_) +
+                   " (checkpoint written; continue with --restart)");
   return s;
 }
 

@@ -1,7 +1,8 @@
+#include "armando/step_context.hpp"
+
 #include <algorithm>
 #include <limits>
 
-#include "armando/step_context.hpp"
 #include "armando/term.hpp"
 
 namespace armando {

@@ -62,7 +62,8 @@ class FixedParticles final : public Boundary {
         for (int k = 0; k < 3; ++k) ps.v[k][i] = 0.0;
       }
     auto& floor = ps.add_field(kFloorField, 1, "kg/m^3", true, false).data;
-    for (std::size_t i = 0; i < ps.n_real; ++i) floor[i] = ps.kind[i] == Kind::wall ? ps.rho[i] : 0.0;
+    for (std::size_t i = 0; i < ps.n_real; ++i)
+      floor[i] = ps.kind[i] == Kind::wall ? ps.rho[i] : 0.0;
   }
 
   // After the terms: a wall at its floor that would lose density keeps it. Together with the

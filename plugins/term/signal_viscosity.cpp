@@ -30,8 +30,9 @@ class SignalViscosity final : public Term {
             ParamSpec::real("beta", "", "weight of the approach speed in v_sig (Monaghan 1997: 2)")
                 .def(2.0)
                 .at_least(0.0),
-            ParamSpec::real("alpha_u", "", "artificial conductivity coefficient (Price 2008: 1); "
-                                           "0 switches it off")
+            ParamSpec::real("alpha_u", "",
+                            "artificial conductivity coefficient (Price 2008: 1); "
+                            "0 switches it off")
                 .def(1.0)
                 .at_least(0.0)};
   }

@@ -20,20 +20,20 @@ fs::path scratch() {
 
 // A valid 1D case; tests break one line of it.
 std::string good_case() {
-  return "name: tube\n"                                     // 1
-         "dimension: 1\n"                                   // 2
-         "kernel: cubic_spline\n"                           // 3
-         "density: summation\n"                             // 4
-         "time:\n"                                          // 5
-         "  dt: 0.005\n"                                    // 6
-         "  steps: 2\n"                                     // 7
-         "materials:\n"                                     // 8
-         "  gas: {eos: ideal_gas, gamma: 1.4}\n"            // 9
-         "particles:\n"                                     // 10
+  return "name: tube\n"                                                       // 1
+         "dimension: 1\n"                                                     // 2
+         "kernel: cubic_spline\n"                                             // 3
+         "density: summation\n"                                               // 4
+         "time:\n"                                                            // 5
+         "  dt: 0.005\n"                                                      // 6
+         "  steps: 2\n"                                                       // 7
+         "materials:\n"                                                       // 8
+         "  gas: {eos: ideal_gas, gamma: 1.4}\n"                              // 9
+         "particles:\n"                                                       // 10
          "  - {shape: box, min: [0], max: [1], dx: 0.01, e: 2.5, h: 0.02}\n"  // 11
-         "terms:\n"                                         // 12
-         "  - {type: pressure}\n"                           // 13
-         "  - {type: artificial_viscosity, alpha: 1.0}\n";  // 14
+         "terms:\n"                                                           // 12
+         "  - {type: pressure}\n"                                             // 13
+         "  - {type: artificial_viscosity, alpha: 1.0}\n";                    // 14
 }
 
 std::string replace(std::string s, const std::string& from, const std::string& to) {
@@ -138,14 +138,16 @@ TEST(Cli, SetWithBadKeyIsBadInput) {
 TEST(Cli, RunWritesSummaryJson) {
   const fs::path d = scratch();
   const fs::path f = write_text(d / "tube.yaml", good_case());
-  const auto r = run_command(armando_exe() + " run " + f.string() + " --output " + (d / "out").string() +
-                             " --steps 3 --summary-json " + (d / "summary.json").string());
+  const auto r =
+      run_command(armando_exe() + " run " + f.string() + " --output " + (d / "out").string() +
+                  " --steps 3 --summary-json " + (d / "summary.json").string());
   EXPECT_EQ(r.exit_code, 0) << r.err;
   const std::string json = armando::testing::read_text(d / "summary.json");
-  for (const char* key : {"\"particles\": 100", "\"steps\": 3", "\"wall_s\"", "\"particle_steps_per_s\"",
-                          "\"mean_neighbours\"", "\"pairs_per_s\"", "\"peak_rss_bytes\"", "\"ghosts\"",
-                          "\"phases\"", "\"neighbours\"", "\"density\"", "\"eos\"", "\"forces\"",
-                          "\"integration\"", "\"boundaries\"", "\"sources\"", "\"output\""})
+  for (const char* key :
+       {"\"particles\": 100", "\"steps\": 3", "\"wall_s\"", "\"particle_steps_per_s\"",
+        "\"mean_neighbours\"", "\"pairs_per_s\"", "\"peak_rss_bytes\"", "\"ghosts\"", "\"phases\"",
+        "\"neighbours\"", "\"density\"", "\"eos\"", "\"forces\"", "\"integration\"",
+        "\"boundaries\"", "\"sources\"", "\"output\""})
     EXPECT_NE(json.find(key), std::string::npos) << key << "\n" << json;
   EXPECT_NE(r.out.find("output written to"), std::string::npos);
   EXPECT_TRUE(fs::exists(d / "out" / "armando.log"));
@@ -155,8 +157,8 @@ TEST(Cli, UnstableRunStopsWithStepParticleAndField) {
   const fs::path d = scratch();
   // dt far beyond the CFL limit: the run must stop with a precise message, exit 1.
   const fs::path f = write_text(d / "tube.yaml", replace(good_case(), "dt: 0.005", "dt: 0.5"));
-  const auto r = run_command(armando_exe() + " run " + f.string() + " --output " + (d / "bad").string() +
-                             " --steps 20");
+  const auto r = run_command(armando_exe() + " run " + f.string() + " --output " +
+                             (d / "bad").string() + " --steps 20");
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.err.find("exceeds the CFL limit"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("step "), std::string::npos) << r.err;
@@ -188,8 +190,8 @@ TEST(Cli, PluginsListsCategoryNameAndLibrary) {
 TEST(Cli, DescribeShockListsParametersWithUnits) {
   const auto r = run_command(armando_exe() + " describe eos/shock");
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  for (const char* p : {"rho0", "c0", "gamma0", "s", "min_pressure", "viscosity", "kg/m^3", "m/s",
-                        "Pa"})
+  for (const char* p :
+       {"rho0", "c0", "gamma0", "s", "min_pressure", "viscosity", "kg/m^3", "m/s", "Pa"})
     EXPECT_NE(r.out.find(p), std::string::npos) << p << "\n" << r.out;
   const auto bad = run_command(armando_exe() + " describe eos/shok");
   EXPECT_EQ(bad.exit_code, 2);
@@ -199,7 +201,8 @@ TEST(Cli, DescribeShockListsParametersWithUnits) {
 TEST(Cli, UnwritableOutputFolderFailsBeforeTheRun) {
   const fs::path d = scratch();
   const fs::path f = write_text(d / "tube.yaml", good_case());
-  const auto r = run_command(armando_exe() + " run " + f.string() + " --output /proc/armando_no_such");
+  const auto r =
+      run_command(armando_exe() + " run " + f.string() + " --output /proc/armando_no_such");
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("/proc/armando_no_such"), std::string::npos) << r.err;
 }

@@ -6,8 +6,8 @@
 #include <omp.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <string>
 
@@ -77,7 +77,8 @@ TEST(FixedParticles, WaterColumnStaysHydrostatic) {
         min_fluid_y = std::min(min_fluid_y, ps.x[1][i]);
       } else {
         min_wall_rho = std::min(min_wall_rho, ps.rho[i]);
-        if (ps.id[i] == wall_id) max_wall_drift = std::max(max_wall_drift, std::abs(ps.x[0][i] - wall_x0));
+        if (ps.id[i] == wall_id)
+          max_wall_drift = std::max(max_wall_drift, std::abs(ps.x[0][i] - wall_x0));
       }
     }
   }
@@ -100,12 +101,13 @@ TEST(FixedParticles, WaterColumnStaysHydrostatic) {
   ASSERT_GT(n, 5);
   const double p_bottom = p_sum / n, y_bottom = y_sum / n;
   const double p_hydro = rho0 * g * (H - y_bottom);
-  std::printf("bottom layer y = %.4f m: p = %.1f Pa, rho g (H - y) = %.1f Pa (%+.1f %%); "
-              "lowest fluid y = %.4f m; lowest wall rho = %.3f kg/m^3\n",
-              y_bottom, p_bottom, p_hydro, 100 * (p_bottom / p_hydro - 1), min_fluid_y, min_wall_rho);
+  std::printf(
+      "bottom layer y = %.4f m: p = %.1f Pa, rho g (H - y) = %.1f Pa (%+.1f %%); "
+      "lowest fluid y = %.4f m; lowest wall rho = %.3f kg/m^3\n",
+      y_bottom, p_bottom, p_hydro, 100 * (p_bottom / p_hydro - 1), min_fluid_y, min_wall_rho);
   EXPECT_NEAR(p_bottom, p_hydro, 0.05 * p_hydro)
-      << "bottom layer at y = " << y_bottom << " m: p = " << p_bottom << " Pa, rho g (H - y) = "
-      << p_hydro << " Pa";
+      << "bottom layer at y = " << y_bottom << " m: p = " << p_bottom
+      << " Pa, rho g (H - y) = " << p_hydro << " Pa";
   fs::remove_all(opt.output_dir);
 }
 

@@ -64,7 +64,8 @@ TEST(PluginLoader, AbiMismatchNamesBothVersions) {
   const std::string lib = std::string(ARMANDO_BAD_PLUGIN_DIR) + "/libwrong_abi_plugin.so";
   const std::string msg = error_of([&] { l.load_library(lib); });
   EXPECT_NE(msg.find("libwrong_abi_plugin.so"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("ABI " + std::to_string(armando::abi_version + 100)), std::string::npos) << msg;
+  EXPECT_NE(msg.find("ABI " + std::to_string(armando::abi_version + 100)), std::string::npos)
+      << msg;
   EXPECT_NE(msg.find("ABI " + std::to_string(armando::abi_version)), std::string::npos) << msg;
 }
 
@@ -79,8 +80,8 @@ TEST(PluginLoader, UnknownNameListsKnownNamesAndNearest) {
 
 TEST(PluginLoader, DefaultFoldersHoldEveryCategory) {
   armando::Registry& reg = armando::global_registry();
-  for (const auto& cat : {"kernel", "eos", "density", "nnps", "term", "integrator", "smoothing",
-                          "writer"})
+  for (const auto& cat :
+       {"kernel", "eos", "density", "nnps", "term", "integrator", "smoothing", "writer"})
     EXPECT_FALSE(reg.names(cat).empty()) << cat;
 }
 

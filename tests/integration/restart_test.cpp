@@ -7,9 +7,9 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstring>
 #include <filesystem>
 #include <random>
-#include <cstring>
 #include <thread>
 
 #include "armando/io/atomic_file.hpp"
@@ -26,7 +26,8 @@ using armando::testing::write_text;
 namespace {
 
 fs::path scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("armando_restart_" + std::to_string(::getpid())) / name;
+  const fs::path d =
+      fs::temp_directory_path() / ("armando_restart_" + std::to_string(::getpid())) / name;
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
@@ -42,7 +43,8 @@ nnps: {type: linked_list, reorder_every: 7}
 density: continuity
 smoothing: rate
 integrator: leapfrog
-time: {dt: )" + dt + R"(, steps: 30, courant: 0.25}
+time: {dt: )" +
+         dt + R"(, steps: 30, courant: 0.25}
 materials:
   gas: {eos: ideal_gas, gamma: 1.4}
 particles:
@@ -82,7 +84,8 @@ void expect_bit_for_bit_restart(const std::string& dt) {
   // The final checkpoints hold the same state, bit for bit, field by field.
   armando::CheckpointState sa, sb;
   const armando::ParticleSet pa = armando::read_checkpoint(d / "full" / "checkpoint_000030.h5", sa);
-  const armando::ParticleSet pb = armando::read_checkpoint(d / "second" / "checkpoint_000030.h5", sb);
+  const armando::ParticleSet pb =
+      armando::read_checkpoint(d / "second" / "checkpoint_000030.h5", sb);
   EXPECT_EQ(sa.step, 30);
   EXPECT_EQ(sb.step, 30);
   EXPECT_EQ(std::memcmp(&sa.time, &sb.time, sizeof(double)), 0);
@@ -172,9 +175,9 @@ output:
     EXPECT_GT(snapshots, 0);
     // The newest checkpoint continues.
     if (!last_checkpoint.empty()) {
-      const auto r = run_command(armando_exe() + " run " + c.string() + " --quiet --output " +
-                                 (out / "again").string() + " --restart " + last_checkpoint.string() +
-                                 " --steps " + std::to_string(last_step + 2));
+      const auto r = run_command(
+          armando_exe() + " run " + c.string() + " --quiet --output " + (out / "again").string() +
+          " --restart " + last_checkpoint.string() + " --steps " + std::to_string(last_step + 2));
       EXPECT_EQ(r.exit_code, 0) << r.err;
     }
   }
@@ -188,8 +191,8 @@ TEST(Restart, SigtermFinishesStepAndWritesCheckpoint) {
   ASSERT_GE(pid, 0);
   if (pid == 0) {
     const std::string exe = armando_exe();
-    execl(exe.c_str(), exe.c_str(), "run", c.c_str(), "--output", out.c_str(), "--quiet",
-          "--steps", "1000000", static_cast<char*>(nullptr));
+    execl(exe.c_str(), exe.c_str(), "run", c.c_str(), "--output", out.c_str(), "--quiet", "--steps",
+          "1000000", static_cast<char*>(nullptr));
     _exit(127);
   }
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));

@@ -38,7 +38,8 @@ std::string head(int dim) {
 
 TEST(Regions, BoxLatticeCountMassAndSpacing) {
   const auto ps = particles_of(head(3) +
-                               "  - {shape: box, min: [0, 0, 0], max: [0.01, 0.02, 0.03], dx: 0.001, material: hg, h_factor: 2}\n");
+                               "  - {shape: box, min: [0, 0, 0], max: [0.01, 0.02, 0.03], dx: "
+                               "0.001, material: hg, h_factor: 2}\n");
   ASSERT_EQ(ps.n_real, 10u * 20u * 30u);
   EXPECT_DOUBLE_EQ(ps.m[0], 13540 * 1e-9);
   EXPECT_DOUBLE_EQ(ps.h[0], 0.002);
@@ -48,17 +49,21 @@ TEST(Regions, BoxLatticeCountMassAndSpacing) {
 
 TEST(Regions, SphereAndCylinderVolumesAndUnion) {
   const double dx = 0.0005, R = 0.01, L = 0.04;
-  const auto sphere = particles_of(head(3) + "  - {shape: sphere, centre: [0, 0, 0], radius: 0.01, dx: 0.0005, material: hg}\n");
+  const auto sphere = particles_of(
+      head(3) + "  - {shape: sphere, centre: [0, 0, 0], radius: 0.01, dx: 0.0005, material: hg}\n");
   const double vs = static_cast<double>(sphere.n_real) * dx * dx * dx;
   EXPECT_NEAR(vs / (4.0 / 3.0 * std::numbers::pi * R * R * R), 1.0, 0.01);
   const auto cyl = particles_of(head(3) +
-                                "  - {shape: cylinder, centre: [0, 0, 0], axis: [0, 0, 1], radius: 0.01, length: 0.04, dx: 0.0005, material: hg}\n");
+                                "  - {shape: cylinder, centre: [0, 0, 0], axis: [0, 0, 1], radius: "
+                                "0.01, length: 0.04, dx: 0.0005, material: hg}\n");
   const double vc = static_cast<double>(cyl.n_real) * dx * dx * dx;
   EXPECT_NEAR(vc / (std::numbers::pi * R * R * L), 1.0, 0.01);
   // A box overlapping the cylinder adds only the points the cylinder does not hold.
   const auto both = particles_of(head(3) +
-                                 "  - {shape: cylinder, centre: [0, 0, 0], axis: [0, 0, 1], radius: 0.01, length: 0.04, dx: 0.0005, material: hg}\n"
-                                 "  - {shape: box, min: [-0.01, -0.01, 0], max: [0.01, 0.01, 0.04], dx: 0.0005, material: gas}\n");
+                                 "  - {shape: cylinder, centre: [0, 0, 0], axis: [0, 0, 1], "
+                                 "radius: 0.01, length: 0.04, dx: 0.0005, material: hg}\n"
+                                 "  - {shape: box, min: [-0.01, -0.01, 0], max: [0.01, 0.01, "
+                                 "0.04], dx: 0.0005, material: gas}\n");
   EXPECT_EQ(both.n_real, 40u * 40u * 80u);
   std::size_t gas = 0;
   for (std::size_t i = 0; i < both.n_real; ++i) gas += both.material[i] == 1;
@@ -68,7 +73,8 @@ TEST(Regions, SphereAndCylinderVolumesAndUnion) {
 TEST(Regions, TemperatureRiseAndGaussianCore) {
   const auto ps = particles_of(
       head(3) +
-      "  - {shape: cylinder, centre: [0, 0, 0], axis: [0, 0, 1], radius: 0.01, length: 0.02, dx: 0.001,\n"
+      "  - {shape: cylinder, centre: [0, 0, 0], axis: [0, 0, 1], radius: 0.01, length: 0.02, dx: "
+      "0.001,\n"
       "     material: hg, temperature_rise: 10, heat_peak_temperature: 200, heat_sigma: 0.0025,\n"
       "     heat_centre: [0, 0, 0], heat_axis: [0, 0, 1]}\n");
   for (std::size_t i = 0; i < ps.n_real; ++i) {
@@ -80,7 +86,9 @@ TEST(Regions, TemperatureRiseAndGaussianCore) {
 
 TEST(Regions, TemperatureWithoutSpecificHeatIsAnError) {
   try {
-    particles_of(head(2) + "  - {shape: box, min: [0, 0], max: [1, 1], dx: 0.1, material: gas, temperature_rise: 5}\n");
+    particles_of(head(2) +
+                 "  - {shape: box, min: [0, 0], max: [1, 1], dx: 0.1, material: gas, "
+                 "temperature_rise: 5}\n");
     FAIL() << "no error";
   } catch (const armando::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("specific_heat"), std::string::npos) << e.what();
@@ -89,8 +97,9 @@ TEST(Regions, TemperatureWithoutSpecificHeatIsAnError) {
 
 TEST(Regions, MeshRegionMatchesTheFixtureVolume) {
   // The fixture's README: a cell-centred lattice at dx = 0.1 (cm) keeps N with N dx^3 = 24.501.
-  const auto ps = particles_of(head(3) + "  - {shape: mesh, path: " + std::string(ARMANDO_FIXTURES) +
-                               "/meshes/cylinder_d2_l8_free.bdf, scale: 0.01, dx: 0.001, material: hg}\n");
+  const auto ps =
+      particles_of(head(3) + "  - {shape: mesh, path: " + std::string(ARMANDO_FIXTURES) +
+                   "/meshes/cylinder_d2_l8_free.bdf, scale: 0.01, dx: 0.001, material: hg}\n");
   EXPECT_NEAR(static_cast<double>(ps.n_real) * 1e-9, 24.501e-6, 0.0005e-6);
   for (std::size_t i = 0; i < ps.n_real; ++i) {
     ASSERT_LE(ps.x[0][i] * ps.x[0][i] + ps.x[1][i] * ps.x[1][i], 0.01 * 0.01 * 1.0001);

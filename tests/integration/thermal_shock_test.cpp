@@ -70,16 +70,16 @@ TEST(ThermalShock, CorePressureIsGammaRhoE) {
 
   for (int s = 0; s < 3; ++s) sim.advance();  // t = 0.6 us
   const Core early = core_pressure(ps, e0);
-  std::printf("after 3 steps (%.2g s): %zu core particles, mean p/(G rho0 e0) = %.4f, worst "
-              "deviation %.4f; amplitude on the axis %.4g Pa\n",
-              sim.time(), early.n, early.mean_ratio, early.worst_rel, kGamma0 * kRho0 * kPeakE);
+  std::printf(
+      "after 3 steps (%.2g s): %zu core particles, mean p/(G rho0 e0) = %.4f, worst "
+      "deviation %.4f; amplitude on the axis %.4g Pa\n",
+      sim.time(), early.n, early.mean_ratio, early.worst_rel, kGamma0 * kRho0 * kPeakE);
   ASSERT_GT(early.n, 20u);
   EXPECT_LT(early.worst_rel, 0.03);
 
   for (int s = 3; s < 40; ++s) sim.advance();  // t = 8 us: past the first relief
   const Core late = core_pressure(ps, e0);
-  std::printf("after 40 steps (%.2g s): mean p/(G rho0 e0) = %.4f\n", sim.time(),
-              late.mean_ratio);
+  std::printf("after 40 steps (%.2g s): mean p/(G rho0 e0) = %.4f\n", sim.time(), late.mean_ratio);
   EXPECT_LT(late.mean_ratio, 0.7);
   fs::remove_all(opt.output_dir);
 }

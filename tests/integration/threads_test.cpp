@@ -89,12 +89,15 @@ std::vector<double> numbers(const std::string& csv) {
 }
 
 void expect_thread_independent(const std::string& name, const char* text) {
-  const fs::path d = fs::temp_directory_path() / ("armando_threads_" + std::to_string(::getpid())) / name;
+  const fs::path d =
+      fs::temp_directory_path() / ("armando_threads_" + std::to_string(::getpid())) / name;
   fs::remove_all(d);
   const fs::path c = write_text(d / "case.yaml", text);
   std::string snap[2];
   for (int t = 1; t <= 2; ++t) {
-    const fs::path out = d / ("t" + std::to_string(t));
+    std::string sub = "t";
+    sub += std::to_string(t);
+    const fs::path out = d / sub;
     std::string cmd = "OMP_NUM_THREADS=";  // built step by step: GCC 12 -Wrestrict false positive
     cmd += std::to_string(t);
     cmd += ' ';
@@ -122,6 +125,8 @@ void expect_thread_independent(const std::string& name, const char* text) {
 }
 
 TEST(Threads, DamBreakIndependentOfThreadCount) { expect_thread_independent("dam", kDamBreak); }
-TEST(Threads, SummationBlastIndependentOfThreadCount) { expect_thread_independent("blast", kBlast); }
+TEST(Threads, SummationBlastIndependentOfThreadCount) {
+  expect_thread_independent("blast", kBlast);
+}
 
 }  // namespace

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -9,7 +10,6 @@
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 
 namespace armando::testing {
 
@@ -28,8 +28,9 @@ inline std::string read_text(const std::filesystem::path& p) {
 
 inline CommandResult run_command(const std::string& cmd) {
   static int counter = 0;
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("armando_test_cmd_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
+  const auto dir =
+      std::filesystem::temp_directory_path() /
+      ("armando_test_cmd_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
   std::filesystem::create_directories(dir);
   const auto out = dir / "out", err = dir / "err";
   const std::string full = cmd + " >" + out.string() + " 2>" + err.string() + " </dev/null";

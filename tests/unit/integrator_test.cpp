@@ -1,14 +1,14 @@
 // Integrators against an exact solution: particles in a harmonic potential a = -w^2 x with
 // de/dt = w^2 x v (any smooth rate works), driven through the same
 // Driver interface the simulation implements. Both schemes must be second order.
+#include "armando/integrator.hpp"
+
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include <cmath>
 #include <numbers>
 
-#include <yaml-cpp/yaml.h>
-
-#include "armando/integrator.hpp"
 #include "armando/plugin_loader.hpp"
 
 namespace {

@@ -29,8 +29,8 @@ class TaitEos final : public armando::Eos {
         pmin_(p.real("min_pressure")),
         mu_(p.real("viscosity")) {}
 
-  void compute(std::span<const armando::Index> idx, const double* rho, const double* e,
-               double* p, double* c) const override {
+  void compute(std::span<const armando::Index> idx, const double* rho, const double* e, double* p,
+               double* c) const override {
     (void)e;
     const double B = rho0_ * c0_ * c0_ / gamma_;
     for (const armando::Index i : idx) {

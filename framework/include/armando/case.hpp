@@ -1,12 +1,12 @@
 // A case: the YAML file read once, validated, with each model's parameters resolved.
 #pragma once
 
+#include <yaml-cpp/yaml.h>
+
 #include <filesystem>
 #include <map>
 #include <string>
 #include <vector>
-
-#include <yaml-cpp/yaml.h>
 
 #include "armando/params.hpp"
 #include "armando/registry.hpp"
@@ -46,7 +46,7 @@ struct Case {
   Params time;    // dt, steps, end_time, cfl, courant, force_factor, print_every
   Params output;  // dir, checkpoint_every, log_file
   std::vector<WriterChoice> writers;
-  std::vector<Params> regions;   // particles: entries (resolved)
+  std::vector<Params> regions;  // particles: entries (resolved)
   std::vector<std::string> plugin_files;
 
   int material_index(const std::string& name, const SourceLocation& where) const;

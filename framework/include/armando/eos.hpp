@@ -20,8 +20,8 @@ class Eos {
   //   c^2 = (dp/drho)_e + p/rho^2 (dp/de)_rho,
   // for the particles `idx` (all of this material, or a slice of them). Each model applies
   // its own minimum pressure (tensile limit) to p.
-  virtual void compute(std::span<const Index> idx, const double* rho, const double* e,
-                       double* p, double* c) const = 0;
+  virtual void compute(std::span<const Index> idx, const double* rho, const double* e, double* p,
+                       double* c) const = 0;
 
   virtual double reference_density() const = 0;  // rho0 [kg/m^3]
   virtual double min_pressure() const { return -std::numeric_limits<double>::infinity(); }

@@ -39,7 +39,10 @@ class NeighbourSearch {
   // Append to `out` every j != i that may lie within kappa*(h_i+h_j)/2 of i.
   virtual void candidates(const ParticleSet& ps, std::size_t i, std::vector<Index>& out) const = 0;
   // A cache-friendly order of the real particles (e.g. by cell), or empty for none.
-  virtual std::vector<Index> locality_order(const ParticleSet& ps) const { (void)ps; return {}; }
+  virtual std::vector<Index> locality_order(const ParticleSet& ps) const {
+    (void)ps;
+    return {};
+  }
 };
 
 // Fill `block` for particle i from a candidate list: exact distance check, kernel from table.

@@ -50,8 +50,7 @@ struct ParamSpec {
   static ParamSpec boolean(std::string name, std::string doc);
   static ParamSpec string(std::string name, std::string doc);
   static ParamSpec choice(std::string name, std::vector<std::string> choices, std::string doc);
-  static ParamSpec reals(std::string name, std::string unit, std::string doc,
-                         std::size_t size = 0);
+  static ParamSpec reals(std::string name, std::string unit, std::string doc, std::size_t size = 0);
   static ParamSpec strings(std::string name, std::string doc);
 
   ParamSpec& def(double v) &;

@@ -47,7 +47,7 @@ class ParticleSet {
   std::vector<double> c;                 // sound speed [m/s]
   std::vector<int> material;             // index into the case's material list
   std::vector<Kind> kind;
-  std::vector<std::uint64_t> id;         // stable particle id, survives reordering
+  std::vector<std::uint64_t> id;  // stable particle id, survives reordering
 
   std::size_t size() const { return rho.size(); }
   std::size_t ghosts() const { return size() - n_real; }
@@ -62,9 +62,8 @@ class ParticleSet {
   std::size_t add_real();
 
   // Extra fields. add_field is idempotent for the same component count.
-  ExtraField& add_field(const std::string& name, int components = 1,
-                        const std::string& unit = "", bool checkpoint = true,
-                        bool output = true);
+  ExtraField& add_field(const std::string& name, int components = 1, const std::string& unit = "",
+                        bool checkpoint = true, bool output = true);
   bool has_field(const std::string& name) const { return extras_.count(name) != 0; }
   ExtraField& field(const std::string& name);
   const ExtraField& field(const std::string& name) const;

@@ -25,9 +25,9 @@ namespace armando {
 
 // What a model may know about where it is built.
 struct ModelContext {
-  int dim = 3;                        // spatial dimension of the case
-  std::filesystem::path case_dir;     // folder of the case file (relative paths start here)
-  std::string owner;                  // config path of the model, e.g. "materials.mercury"
+  int dim = 3;                     // spatial dimension of the case
+  std::filesystem::path case_dir;  // folder of the case file (relative paths start here)
+  std::string owner;               // config path of the model, e.g. "materials.mercury"
   const class Registry* registry = nullptr;
   std::vector<std::string> materials;  // the case's material names, in index order (may be empty)
 };
@@ -107,18 +107,18 @@ struct Registrar {
 #define ARMANDO_CAT(a, b) ARMANDO_CAT_(a, b)
 
 // Register `Class` under its category (from Class::Base) as config name NAME.
-#define ARMANDO_REGISTER(Class, NAME, DOC)                                            \
-  namespace {                                                                          \
-  const ::armando::detail::Registrar ARMANDO_CAT(armando_registrar_, __LINE__){        \
-      [](::armando::Registry& r) { r.add_model<Class>(NAME, DOC); }};                  \
+#define ARMANDO_REGISTER(Class, NAME, DOC)                                      \
+  namespace {                                                                   \
+  const ::armando::detail::Registrar ARMANDO_CAT(armando_registrar_, __LINE__){ \
+      [](::armando::Registry& r) { r.add_model<Class>(NAME, DOC); }};           \
   }
 
 // Once per plugin library: the entry points the loader looks for.
-#define ARMANDO_PLUGIN_LIBRARY()                                                       \
-  extern "C" [[gnu::visibility("default")]] int armando_plugin_abi_version() {         \
-    return ::armando::abi_version;                                                     \
-  }                                                                                    \
-  extern "C" [[gnu::visibility("default")]] void armando_plugin_register(              \
-      ::armando::Registry& registry) {                                                 \
-    for (auto f : ::armando::detail::library_registrations()) f(registry);             \
+#define ARMANDO_PLUGIN_LIBRARY()                                               \
+  extern "C" [[gnu::visibility("default")]] int armando_plugin_abi_version() { \
+    return ::armando::abi_version;                                             \
+  }                                                                            \
+  extern "C" [[gnu::visibility("default")]] void armando_plugin_register(      \
+      ::armando::Registry& registry) {                                         \
+    for (auto f : ::armando::detail::library_registrations()) f(registry);     \
   }

@@ -12,8 +12,8 @@ namespace armando {
 
 struct RunInfo {
   std::filesystem::path output_dir;
-  std::string case_name;              // stem of the case file
-  std::string case_text;              // the resolved case as YAML, for metadata
+  std::string case_name;               // stem of the case file
+  std::string case_text;               // the resolved case as YAML, for metadata
   std::vector<std::string> materials;  // material names by index
   std::vector<std::string> fields;     // field selection, empty = all
 };
