@@ -10,6 +10,9 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+include(GNUInstallDirs)
+# Installed programs find the framework library next to them (bin/../lib).
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 option(ARMANDO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ARMANDO_BUILD_TESTS "Build the GoogleTest suite" ON)
@@ -17,7 +20,6 @@ option(ARMANDO_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" ON)
 option(ARMANDO_NATIVE "Tune for this machine (-march=native)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
-include(GNUInstallDirs)
 include(ArmandoWarnings)
 
 find_package(OpenMP REQUIRED COMPONENTS CXX)

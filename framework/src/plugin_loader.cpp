@@ -30,9 +30,16 @@ bool is_shared_library(const fs::path& p) {
 
 std::vector<fs::path> PluginLoader::default_folders() {
   std::vector<fs::path> dirs;
-  dirs.emplace_back(ARMANDO_PLUGIN_BUILD_DIR);
+  // An installed armando uses its installation's plugins; a build-tree one the build's.
+  // Never both: the same models would be registered twice.
   const fs::path exe = executable_dir();
-  if (!exe.empty()) dirs.push_back(exe.parent_path() / ARMANDO_PLUGIN_INSTALL_SUBDIR);
+  std::error_code ec;
+  const fs::path installed =
+      exe.empty() ? fs::path() : exe.parent_path() / ARMANDO_PLUGIN_INSTALL_SUBDIR;
+  if (!installed.empty() && fs::is_directory(installed, ec))
+    dirs.push_back(installed);
+  else
+    dirs.emplace_back(ARMANDO_PLUGIN_BUILD_DIR);
   if (const char* env = std::getenv("ARMANDO_PLUGIN_PATH")) {
     std::string s = env;
     std::size_t start = 0;

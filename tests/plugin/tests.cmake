@@ -12,3 +12,10 @@ target_compile_definitions(integration_plugin_loading_test PRIVATE
   ARMANDO_EXAMPLE_DIR="${CMAKE_SOURCE_DIR}/docs/examples/tait_eos"
   ARMANDO_EXAMPLE_BUILD="${CMAKE_BINARY_DIR}/tests/example_plugin")
 
+
+# An installed armando runs from its prefix: library found through RPATH, plugins from
+# <prefix>/lib/armando/plugins only (never also the build tree's).
+set(_prefix "${CMAKE_BINARY_DIR}/tests/install_prefix")
+add_test(NAME install_prefix_runs_a_case
+  COMMAND bash -c "rm -rf '${_prefix}' && '${CMAKE_COMMAND}' --install '${CMAKE_BINARY_DIR}' --prefix '${_prefix}' > /dev/null && '${_prefix}/bin/armando' plugins > '${_prefix}/plugins.txt' && grep -q '${_prefix}/lib/armando/plugins/libarmando_eos.so' '${_prefix}/plugins.txt' && ! grep -q '${ARMANDO_PLUGIN_BUILD_DIR}' '${_prefix}/plugins.txt' && '${_prefix}/bin/armando' run '${CMAKE_SOURCE_DIR}/configs/sod.yaml' --quiet --output '${_prefix}/sod' && test -f '${_prefix}/sod/sod_000040.csv'")
+set_tests_properties(install_prefix_runs_a_case PROPERTIES LABELS integration TIMEOUT 300)
