@@ -23,6 +23,7 @@
 #include "armando/plugin_loader.hpp"
 #include "armando/step_context.hpp"
 #include "armando/term.hpp"
+#include "cubic_spline_3d.hpp"
 
 namespace {
 
@@ -33,23 +34,7 @@ constexpr double kDx = 1e-3;     // lattice spacing [m]
 constexpr double kRho0 = 13540;  // mercury [kg/m^3]
 constexpr double kC0 = 1490;     // [m/s]
 
-class CubicSpline3 final : public armando::Kernel {
- public:
-  CubicSpline3() : Kernel(3) {}
-  double support() const override { return 2.0; }
-  double w(double q) const override {
-    constexpr double s = 0.31830988618379067;
-    if (q < 1.0) return s * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
-    if (q < 2.0) return s * 0.25 * (2.0 - q) * (2.0 - q) * (2.0 - q);
-    return 0.0;
-  }
-  double dw(double q) const override {
-    constexpr double s = 0.31830988618379067;
-    if (q < 1.0) return s * (-3.0 * q + 2.25 * q * q);
-    if (q < 2.0) return -s * 0.75 * (2.0 - q) * (2.0 - q);
-    return 0.0;
-  }
-};
+using armando::bench::CubicSpline3;
 
 // Mercury lattice with small random density and velocity perturbations, p from a linear EOS.
 ParticleSet mercury_lattice(int side, double h_over_dx) {

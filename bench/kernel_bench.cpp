@@ -16,27 +16,11 @@
 
 #include "armando/kernel.hpp"
 #include "armando/plugin_loader.hpp"
+#include "cubic_spline_3d.hpp"
 
 namespace {
 
-// Cubic spline shape (Monaghan & Lattanzio 1985), 3D normalisation 1/pi.
-class LocalCubicSpline final : public armando::Kernel {
- public:
-  LocalCubicSpline() : Kernel(3) {}
-  double support() const override { return 2.0; }
-  double w(double q) const override {
-    constexpr double s = 0.31830988618379067;
-    if (q < 1.0) return s * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
-    if (q < 2.0) return s * 0.25 * (2.0 - q) * (2.0 - q) * (2.0 - q);
-    return 0.0;
-  }
-  double dw(double q) const override {
-    constexpr double s = 0.31830988618379067;
-    if (q < 1.0) return s * (-3.0 * q + 2.25 * q * q);
-    if (q < 2.0) return -s * 0.75 * (2.0 - q) * (2.0 - q);
-    return 0.0;
-  }
-};
+using armando::bench::CubicSpline3;
 
 std::shared_ptr<armando::Kernel> cubic_spline() {
   armando::Registry& r = armando::global_registry();
@@ -48,7 +32,7 @@ std::shared_ptr<armando::Kernel> cubic_spline() {
     ctx.dim = 3;
     return r.create<armando::Kernel>("cubic_spline", p, ctx);
   }
-  return std::make_shared<LocalCubicSpline>();
+  return std::make_shared<CubicSpline3>();
 }
 
 constexpr std::size_t kSamples = 4096;

@@ -20,6 +20,7 @@
 
 #include "armando/neighbours.hpp"
 #include "armando/plugin_loader.hpp"
+#include "cubic_spline_3d.hpp"
 
 namespace {
 
@@ -30,24 +31,7 @@ using armando::ParticleSet;
 constexpr double kDx = 1e-3;  // lattice spacing [m]
 constexpr double kKappa = 2.0;
 
-// Cubic spline shape (Monaghan & Lattanzio 1985) in 3D; only its support and cost matter.
-class CubicSpline3 final : public armando::Kernel {
- public:
-  CubicSpline3() : Kernel(3) {}
-  double support() const override { return 2.0; }
-  double w(double q) const override {
-    constexpr double s = 0.31830988618379067;  // 1/pi
-    if (q < 1.0) return s * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
-    if (q < 2.0) return s * 0.25 * (2.0 - q) * (2.0 - q) * (2.0 - q);
-    return 0.0;
-  }
-  double dw(double q) const override {
-    constexpr double s = 0.31830988618379067;
-    if (q < 1.0) return s * (-3.0 * q + 2.25 * q * q);
-    if (q < 2.0) return -s * 0.75 * (2.0 - q) * (2.0 - q);
-    return 0.0;
-  }
-};
+using armando::bench::CubicSpline3;
 
 // side^3 lattice, h = h_over_dx * dx, x fastest. order: 0 as built, 1 shuffled.
 ParticleSet lattice(int side, double h_over_dx, int order) {
