@@ -17,7 +17,7 @@ set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 option(ARMANDO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ARMANDO_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ARMANDO_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" ON)
-option(ARMANDO_NATIVE "Tune for this machine (-march=native)" OFF)
+option(ARMANDO_NATIVE "Tune for this machine (-march=native: AVX-512 neighbour filter, wider pair loops); OFF for binaries that run elsewhere" ON)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(ArmandoWarnings)

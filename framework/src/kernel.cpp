@@ -28,6 +28,8 @@ KernelTable::KernelTable(const Kernel& k, int samples) : dim_(k.dim()), kappa_(k
     const double qs = i == 0 ? 1e-6 * dq : q;
     gq_[i] = k.dw(qs) / qs;
   }
+  double q = 0.5 * kappa_, w = 0.0, gq = 0.0;
+  if (k.shape_batch(&q, &w, &gq, 1)) batch_ = &k;
 }
 
 }  // namespace armando

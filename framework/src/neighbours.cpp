@@ -32,15 +32,16 @@ void NeighbourBlock::push(Index jj, double ddx, double ddy, double ddz, double r
   ++n;
 }
 
-// Three passes over plain arrays instead of one push() per neighbour:
-//  1. distance test for every candidate with a branch-free compaction (a candidate is kept
-//     by advancing the write index; about 1 candidate in 3 is a neighbour, a pattern a branch
-//     predictor cannot learn); only j and r^2 are stored, the least work per candidate;
-//  2. dx and r = sqrt(r^2) for the neighbours (x_j is in cache from pass 1);
-//  3. the kernel table lookup and the gradient.
-// When every neighbour has h_j = h_i (constant smoothing) 1/h is one division per block.
-// Values agree with KernelTable::eval to round-off (the gradient's factors are grouped per
-// block); the order of neighbours is the order of the candidates.
+void NeighbourSearch::neighbours(const ParticleSet& ps, const KernelTable& kt, std::size_t i,
+                                 NeighbourScratch& scratch, NeighbourBlock& block) const {
+  scratch.cand.clear();
+  candidates(ps, i, scratch.cand);
+  fill_block(ps, kt, i, scratch.cand, block);
+}
+
+// The distance test keeps a candidate by advancing the write index (branch-free: about one
+// candidate in three is a neighbour, a pattern a branch predictor cannot learn), storing
+// j, dx and r^2 for every candidate so that no second pass gathers x_j again.
 void fill_block(const ParticleSet& ps, const KernelTable& kt, std::size_t i,
                 const std::vector<Index>& cand, NeighbourBlock& block) {
   const std::size_t nc = cand.size();
@@ -58,10 +59,6 @@ void fill_block(const ParticleSet& ps, const KernelTable& kt, std::size_t i,
   double* __restrict DY = block.dy.data();
   double* __restrict DZ = block.dz.data();
   double* __restrict R = block.r.data();
-  double* __restrict W = block.w.data();
-  double* __restrict GX = block.gx.data();
-  double* __restrict GY = block.gy.data();
-  double* __restrict GZ = block.gz.data();
 
   std::size_t n = 0;
   bool uniform_h = true;
@@ -72,18 +69,34 @@ void fill_block(const ParticleSet& ps, const KernelTable& kt, std::size_t i,
     const double r2 = ddx * ddx + ddy * ddy + ddz * ddz;
     const double s = half_kappa * (hi + H[j]);
     J[n] = j;
+    DX[n] = ddx;
+    DY[n] = ddy;
+    DZ[n] = ddz;
     R[n] = r2;
     n += static_cast<std::size_t>((r2 < s * s) & (j != self));
     uniform_h &= H[j] == hi;
   }
   block.n = n;
-  for (std::size_t k = 0; k < n; ++k) {
-    const Index j = J[k];
-    DX[k] = xi - X[j];
-    DY[k] = yi - Y[j];
-    DZ[k] = zi - Z[j];
-  }
+  finish_block(ps, kt, i, block, uniform_h);
+}
 
+// r = sqrt(r^2), q, one batch call for the kernel shape, then the scaling by h: each pass a
+// plain loop over the block's arrays that the compiler vectorises. Values agree with
+// KernelTable::eval to the table's accuracy (exactly the analytic kernel when it has a batch
+// form); the order of neighbours is the order of the candidates.
+void finish_block(const ParticleSet& ps, const KernelTable& kt, std::size_t i,
+                  NeighbourBlock& block, bool uniform_h) {
+  const std::size_t n = block.n;
+  const double hi = ps.h[i];
+  const Index* __restrict J = block.j.data();
+  const double* __restrict DX = block.dx.data();
+  const double* __restrict DY = block.dy.data();
+  const double* __restrict DZ = block.dz.data();
+  double* __restrict R = block.r.data();
+  double* __restrict W = block.w.data();
+  double* __restrict GX = block.gx.data();
+  double* __restrict GY = block.gy.data();
+  double* __restrict GZ = block.gz.data();
   const int dim = kt.dim();
   auto power = [dim](double inv_h) {
     double hd = inv_h;
@@ -97,23 +110,31 @@ void fill_block(const ParticleSet& ps, const KernelTable& kt, std::size_t i,
     for (std::size_t k = 0; k < n; ++k) {
       const double r = std::sqrt(R[k]);
       R[k] = r;
-      W[k] = r * inv_h;  // q
+      GY[k] = r * inv_h;  // q, overwritten below
     }
+    kt.shapes(GY, W, GZ, n);  // w(q) into W, dw/q into GZ
     for (std::size_t k = 0; k < n; ++k) {
-      double gq;
-      const double w = kt.shape(W[k], gq);
-      W[k] = w * wscale;
-      const double g = gq * gscale;
+      const double g = GZ[k] * gscale;
+      W[k] *= wscale;
       GX[k] = DX[k] * g;
       GY[k] = DY[k] * g;
       GZ[k] = DZ[k] * g;
     }
   } else {
+    const double* __restrict H = ps.h.data();
     for (std::size_t k = 0; k < n; ++k) {
       const double r = std::sqrt(R[k]);
-      double g = 0.0;
-      W[k] = kt.eval(r, 0.5 * (hi + H[J[k]]), g);
+      const double inv_h = 1.0 / (0.5 * (hi + H[J[k]]));
       R[k] = r;
+      GX[k] = inv_h;
+      GY[k] = r * inv_h;  // q
+    }
+    kt.shapes(GY, W, GZ, n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const double inv_h = GX[k];
+      const double hd = power(inv_h);
+      const double g = GZ[k] * hd * inv_h * inv_h;
+      W[k] *= hd;
       GX[k] = DX[k] * g;
       GY[k] = DY[k] * g;
       GZ[k] = DZ[k] * g;

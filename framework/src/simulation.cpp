@@ -49,9 +49,10 @@ std::shared_ptr<Base> build(const Case& c, const ModelChoice& m, Registry& reg) 
   }
 }
 
-// Per-thread scratch for the pair passes.
-struct Scratch {
-  std::vector<Index> cand;
+// Per-thread scratch for the pair passes (a cache line of its own: `pairs` is written per
+// particle).
+struct alignas(64) Scratch {
+  NeighbourScratch query;
   NeighbourBlock block;
   double pairs = 0;  // neighbour pairs visited (whole numbers: the sum is exact)
 };
@@ -67,9 +68,7 @@ void for_each_block(const NeighbourSearch& nnps, const ParticleSet& ps, const Ke
     Scratch& s = scratch[static_cast<std::size_t>(omp_get_thread_num())];
 #pragma omp for schedule(dynamic, 64)
     for (std::size_t i = 0; i < n; ++i) {
-      s.cand.clear();
-      nnps.candidates(ps, i, s.cand);
-      fill_block(ps, kt, i, s.cand, s.block);
+      nnps.neighbours(ps, kt, i, s.query, s.block);
       visit(i, s.block, s);
     }
   }
@@ -192,6 +191,7 @@ void Simulation::evaluate(double t, double dt) {
     nnps_->build(ps_, table_.support());
     force_rebuild_ = false;
   }
+  nnps_->prepare(ps_);
   phases_.neighbours += seconds_since(t0);
 
   const std::size_t n_all = ps_.size();

@@ -2,6 +2,7 @@
 //   d rho_i/dt = sum_j m_j (v_i - v_j) . grad_i W_ij.
 // Uses velocity differences, so a rigid translation gives exactly zero.
 #include "armando/density.hpp"
+#include "armando/pair_sum.hpp"
 
 namespace armando {
 namespace {
@@ -13,17 +14,15 @@ class ContinuityDensity final : public DensityScheme {
 
   bool is_summation() const override { return false; }
 
-  double rate(std::size_t i, const NeighbourBlock& b, const StepContext& ctx) const override {
-    const auto& v = ctx.ps.v;
-    const double* m = ctx.ps.m.data();
-    const double vxi = v[0][i], vyi = v[1][i], vzi = v[2][i];
-    double drho = 0.0;
-    for (std::size_t k = 0; k < b.n; ++k) {
+  double rate(std::size_t i, const NeighbourBlock& block, const StepContext& ctx) const override {
+    const FieldView f(ctx.ps);
+    const BlockView b(block);
+    const double vxi = f.vx[i], vyi = f.vy[i], vzi = f.vz[i];
+    return pair_sums<1>(b.n, [&](std::size_t k, double(&t)[1]) {
       const Index j = b.j[k];
-      drho += m[j] *
-              ((vxi - v[0][j]) * b.gx[k] + (vyi - v[1][j]) * b.gy[k] + (vzi - v[2][j]) * b.gz[k]);
-    }
-    return drho;
+      t[0] = f.m[j] *
+             ((vxi - f.vx[j]) * b.gx[k] + (vyi - f.vy[j]) * b.gy[k] + (vzi - f.vz[j]) * b.gz[k]);
+    })[0];
   }
 };
 

@@ -25,6 +25,22 @@ class CubicSplineKernel final : public Kernel {
     return 0.0;
   }
 
+  // Both pieces for every q and a select, so the loop vectorises; t is clamped at the
+  // support, where q may land by rounding.
+  bool shape_batch(const double* q, double* w, double* gq, std::size_t n) const override {
+    const double a = alpha_;
+    for (std::size_t k = 0; k < n; ++k) {
+      const double x = q[k];
+      const double t = x < 2.0 ? 2.0 - x : 0.0;
+      const bool inner = x < 1.0;
+      const double w_in = 2.0 / 3.0 - x * x + 0.5 * x * x * x, w_out = t * t * t / 6.0;
+      const double g_in = -2.0 + 1.5 * x, g_out = -0.5 * t * t / (inner ? 1.0 : x);
+      w[k] = a * (inner ? w_in : w_out);
+      gq[k] = a * (inner ? g_in : g_out);
+    }
+    return true;
+  }
+
   double dw(double q) const override {
     if (q < 1.0) return alpha_ * (-2.0 * q + 1.5 * q * q);
     if (q < 2.0) {

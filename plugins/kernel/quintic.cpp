@@ -32,6 +32,23 @@ class QuinticKernel final : public Kernel {
     return alpha_ * s;
   }
 
+  // The three truncated powers with their steps as selects, so the loop vectorises.
+  bool shape_batch(const double* q, double* w, double* gq, std::size_t n) const override {
+    const double a = alpha_;
+    for (std::size_t k = 0; k < n; ++k) {
+      const double x = q[k];
+      const double t3 = x < 3.0 ? 3.0 - x : 0.0, t2 = x < 2.0 ? 2.0 - x : 0.0,
+                   t1 = x < 1.0 ? 1.0 - x : 0.0;
+      const double s3 = t3 * t3 * t3 * t3, s2 = t2 * t2 * t2 * t2, s1 = t1 * t1 * t1 * t1;
+      w[k] = a * (s3 * t3 - 6.0 * s2 * t2 + 15.0 * s1 * t1);
+      // dw/q; dw vanishes at q = 0, and the floor keeps coincident particles (zero
+      // gradient anyway, dx = 0) finite.
+      const double xs = x > 1e-6 ? x : 1e-6;
+      gq[k] = a * (-5.0 * s3 + 30.0 * s2 - 75.0 * s1) / xs;
+    }
+    return true;
+  }
+
   double dw(double q) const override {
     if (q >= 3.0) return 0.0;
     double s = -5.0 * pow4(3.0 - q);

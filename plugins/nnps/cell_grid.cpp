@@ -93,48 +93,42 @@ void CellGrid::build(const ParticleSet& ps, std::size_t count, int dim, const Bo
   }
   for (std::size_t c = ncells; c > 0; --c) start_[c] = start_[c - 1];
   start_[0] = 0;
+  sync(ps);
 }
 
 void CellGrid::gather(std::size_t i, double reach, std::vector<Index>& out) const {
-  const std::uint32_t c = cell_[i];
-  const int cx = static_cast<int>(c % static_cast<std::uint32_t>(n_[0]));
-  const int cy =
-      static_cast<int>((c / static_cast<std::uint32_t>(n_[0])) % static_cast<std::uint32_t>(n_[1]));
-  const int cz = static_cast<int>(c / static_cast<std::uint32_t>(n_[0] * n_[1]));
-  // Particles k cells apart along an axis are at least (k-1) edges apart there. The edge is
-  // shrunk by a relative 1e-8 to absorb rounding in the cell assignment.
-  const double gap_edge = edge_ * (1.0 - 1e-8);
-  const double reach2 = reach * reach;
-  const double kd = std::min(reach / gap_edge, 1e9);
-  const int k = static_cast<int>(kd) + 1;
-  const auto gap = [gap_edge](int d) {
-    const int a = std::abs(d) - 1;
-    return a > 0 ? a * gap_edge : 0.0;
-  };
-  const int z0 = std::max(cz - k, 0), z1 = std::min(cz + k, n_[2] - 1);
-  const int y0 = std::max(cy - k, 0), y1 = std::min(cy + k, n_[1] - 1);
   const Index* s = sorted_.data();
-  for (int zz = z0; zz <= z1; ++zz) {
-    const double gz = gap(zz - cz);
-    for (int yy = y0; yy <= y1; ++yy) {
-      const double gy = gap(yy - cy);
-      const double rest = reach2 - gy * gy - gz * gz;
-      if (rest <= 0.0) continue;
-      const int kx = static_cast<int>(std::min(std::sqrt(rest) / gap_edge, 1e9)) + 1;
-      const int x0 = std::max(cx - kx, 0), x1 = std::min(cx + kx, n_[0] - 1);
-      const std::size_t row = static_cast<std::size_t>(n_[0]) *
-                              (static_cast<std::size_t>(yy) +
-                               static_cast<std::size_t>(n_[1]) * static_cast<std::size_t>(zz));
-      const std::uint32_t b = start_[row + static_cast<std::size_t>(x0)];
-      const std::uint32_t e = start_[row + static_cast<std::size_t>(x1) + 1];
-      if (yy == cy && zz == cz) {  // i's own row: leave i out
-        const std::uint32_t si = slot_[i];
-        out.insert(out.end(), s + b, s + si);
-        out.insert(out.end(), s + si + 1, s + e);
-      } else {
-        out.insert(out.end(), s + b, s + e);
-      }
+  const std::uint32_t si = slot_[i];
+  for_each_range(i, reach, [&](std::uint32_t b, std::uint32_t e) {
+    if (si >= b && si < e) {  // i's own row: leave i out
+      out.insert(out.end(), s + b, s + si);
+      out.insert(out.end(), s + si + 1, s + e);
+    } else {
+      out.insert(out.end(), s + b, s + e);
     }
+  });
+}
+
+void CellGrid::sync(const ParticleSet& ps) {
+  const std::size_t n = sorted_.size();
+  for (auto& a : xs_) a.resize(n);
+  hs_.resize(n);
+  const Index* s = sorted_.data();
+  const double* x = ps.x[0].data();
+  const double* y = ps.x[1].data();
+  const double* z = ps.x[2].data();
+  const double* h = ps.h.data();
+  double* xs = xs_[0].data();
+  double* ys = xs_[1].data();
+  double* zs = xs_[2].data();
+  double* hs = hs_.data();
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < n; ++k) {
+    const Index j = s[k];
+    xs[k] = x[j];
+    ys[k] = y[j];
+    zs[k] = z[j];
+    hs[k] = h[j];
   }
 }
 

@@ -8,6 +8,8 @@
 // loops, barrier cost) on the 2-core development machine.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -37,6 +39,20 @@ class CellGrid {
   // position at build time. i must be one of the binned particles. Thread-safe.
   void gather(std::size_t i, double reach, std::vector<Index>& out) const;
 
+  // The same cells as gather(), as ranges [begin, end) of positions in sorted() (i's own
+  // slot included): f(begin, end) once per row of cells. Thread-safe.
+  template <class F>
+  void for_each_range(std::size_t i, double reach, F&& f) const;
+
+  // Copy x, y, z and h of the binned particles into sorted() order, so that a query streams
+  // contiguous memory; build() calls it, and a caller whose particles moved since calls it
+  // again. OpenMP-parallel.
+  void sync(const ParticleSet& ps);
+  const double* sorted_x(int d) const { return xs_[static_cast<std::size_t>(d)].data(); }
+  const double* sorted_h() const { return hs_.data(); }
+  std::uint32_t slot(std::size_t i) const { return slot_[i]; }
+  std::uint32_t cell(std::size_t i) const { return cell_[i]; }
+
   double edge() const { return edge_; }
   std::size_t cells() const { return start_.empty() ? 0 : start_.size() - 1; }
   std::size_t count() const { return cell_.size(); }
@@ -53,6 +69,41 @@ class CellGrid {
   std::vector<std::uint32_t> slot_;   // position of each particle in sorted_
   std::vector<std::uint32_t> start_;  // cells()+1 offsets into sorted_
   std::vector<Index> sorted_;
+  std::vector<double> xs_[3], hs_;  // coordinates and h in sorted_ order (see sync())
 };
+
+template <class F>
+void CellGrid::for_each_range(std::size_t i, double reach, F&& f) const {
+  const std::uint32_t c = cell_[i];
+  const auto nx = static_cast<std::uint32_t>(n_[0]), ny = static_cast<std::uint32_t>(n_[1]);
+  const int cx = static_cast<int>(c % nx);
+  const int cy = static_cast<int>((c / nx) % ny);
+  const int cz = static_cast<int>(c / (nx * ny));
+  // Particles k cells apart along an axis are at least (k-1) edges apart there. The edge is
+  // shrunk by a relative 1e-8 to absorb rounding in the cell assignment.
+  const double gap_edge = edge_ * (1.0 - 1e-8);
+  const double reach2 = reach * reach;
+  const int k = static_cast<int>(std::min(reach / gap_edge, 1e9)) + 1;
+  const auto gap = [gap_edge](int d) {
+    const int a = (d < 0 ? -d : d) - 1;
+    return a > 0 ? a * gap_edge : 0.0;
+  };
+  const int z0 = std::max(cz - k, 0), z1 = std::min(cz + k, n_[2] - 1);
+  const int y0 = std::max(cy - k, 0), y1 = std::min(cy + k, n_[1] - 1);
+  for (int zz = z0; zz <= z1; ++zz) {
+    const double gz = gap(zz - cz);
+    for (int yy = y0; yy <= y1; ++yy) {
+      const double gy = gap(yy - cy);
+      const double rest = reach2 - gy * gy - gz * gz;
+      if (rest <= 0.0) continue;
+      const int kx = static_cast<int>(std::min(std::sqrt(rest) / gap_edge, 1e9)) + 1;
+      const int x0 = std::max(cx - kx, 0), x1 = std::min(cx + kx, n_[0] - 1);
+      const std::size_t row = static_cast<std::size_t>(n_[0]) *
+                              (static_cast<std::size_t>(yy) +
+                               static_cast<std::size_t>(n_[1]) * static_cast<std::size_t>(zz));
+      f(start_[row + static_cast<std::size_t>(x0)], start_[row + static_cast<std::size_t>(x1) + 1]);
+    }
+  }
+}
 
 }  // namespace armando::nnps

@@ -12,10 +12,12 @@
 // superset of the true neighbours, whatever the integrator does between rebuilds. Ghosts
 // with the same count are kept if they moved less than the skin allows.
 #include <algorithm>
+#include <cstdint>
 #include <vector>
 
 #include "armando/neighbours.hpp"
 #include "cell_grid.hpp"
+#include "range_filter.hpp"
 #include "skin_guard.hpp"
 
 namespace armando {
@@ -66,6 +68,61 @@ class LinkedList final : public NeighbourSearch {
     n_real_ = ps.n_real;
     built_step_ = last_query_step_;
     built_ = true;
+    ++generation_;
+  }
+
+  void prepare(const ParticleSet& ps) override {
+    // The positions the pair passes see, in cell order (~1 ms per 200k particles).
+    if (built_ && ps.size() == grid_.count()) grid_.sync(ps);
+  }
+
+  // Streams the cell-ordered copies range by range (range_filter.hpp). The ranges of a cell
+  // are kept in the thread's scratch: consecutive particles mostly share a cell.
+  void neighbours(const ParticleSet& ps, const KernelTable& kt, std::size_t i,
+                  NeighbourScratch& scratch, NeighbourBlock& b) const override {
+    const double reach = 0.5 * guard_.kappa() * (ps.h[i] + guard_.h_max()) + guard_.skin();
+    const std::size_t cell = grid_.cell(i);
+    auto& ranges = scratch.ranges;
+    if (scratch.owner != this || scratch.generation != generation_ || scratch.key != cell ||
+        scratch.reach != reach) {
+      ranges.clear();
+      grid_.for_each_range(i, reach, [&](std::uint32_t lo, std::uint32_t hi_end) {
+        if (lo == hi_end) return;
+        if (!ranges.empty() && ranges.back() == lo)
+          ranges.back() = hi_end;  // adjacent rows (1D, or a grid one cell wide) merge
+        else
+          ranges.insert(ranges.end(), {lo, hi_end});
+      });
+      scratch.owner = this;
+      scratch.generation = generation_;
+      scratch.key = cell;
+      scratch.reach = reach;
+    }
+    const std::uint32_t self = grid_.slot(i);
+    const nnps::RangeQuery q{grid_.sorted_x(0),
+                             grid_.sorted_x(1),
+                             grid_.sorted_x(2),
+                             grid_.sorted_h(),
+                             grid_.sorted().data(),
+                             grid_.sorted_x(0)[self],
+                             grid_.sorted_x(1)[self],
+                             grid_.sorted_x(2)[self],
+                             grid_.sorted_h()[self],
+                             0.5 * kt.support(),
+                             self};
+    std::size_t total = 0;
+    for (std::size_t r = 0; r < ranges.size(); r += 2) total += ranges[r + 1] - ranges[r];
+    b.ensure(total + 8);
+    const nnps::RangeOut out{b.j.data(), b.dx.data(), b.dy.data(), b.dz.data(), b.r.data(), 0};
+    bool uniform_h = true;
+    std::size_t n = 0;
+    for (std::size_t r = 0; r < ranges.size(); r += 2) {
+      nnps::RangeOut o = out;
+      o.n = n;
+      n = nnps::filter_range(q, ranges[r], ranges[r + 1], o, uniform_h);
+    }
+    b.n = n;
+    finish_block(ps, kt, i, b, uniform_h);
   }
 
   bool needs_rebuild(const ParticleSet& ps, long step) const override {
@@ -99,6 +156,7 @@ class LinkedList final : public NeighbourSearch {
   int dim_ = 0;
   std::size_t n_real_ = 0;
   bool built_ = false;
+  long generation_ = 0;  // counts builds: a scratch's cached ranges name the build
   long built_step_ = 0;
   // needs_rebuild() is const but remembers the step it was last asked about, which is the
   // step the following build() serves. Called from one thread, outside the pair loops.

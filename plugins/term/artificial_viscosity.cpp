@@ -14,6 +14,7 @@
 #include <limits>
 #include <vector>
 
+#include "armando/pair_sum.hpp"
 #include "armando/term.hpp"
 
 namespace armando {
@@ -42,37 +43,38 @@ class ArtificialViscosity final : public Term {
 
   void begin(const StepContext& ctx) override { mu_max_.assign(ctx.ps.size(), 0.0); }
 
-  void accumulate(std::size_t i, const NeighbourBlock& b, const StepContext& ctx,
+  // Written branch-free (Pi = 0 for separating pairs through mu = 0), so that pair_reduce()
+  // vectorises the loop.
+  void accumulate(std::size_t i, const NeighbourBlock& block, const StepContext& ctx,
                   ParticleRates& r) const override {
-    const ParticleSet& ps = ctx.ps;
-    const auto& v = ps.v;
-    const double* m = ps.m.data();
-    const double* rho = ps.rho.data();
-    const double* c = ps.c.data();
-    const double* h = ps.h.data();
-    const double vxi = v[0][i], vyi = v[1][i], vzi = v[2][i];
-    double ax = 0.0, ay = 0.0, az = 0.0, de = 0.0, mu_max = 0.0;
-    for (std::size_t k = 0; k < b.n; ++k) {
+    const FieldView f(ctx.ps);
+    const BlockView b(block);
+    const double vxi = f.vx[i], vyi = f.vy[i], vzi = f.vz[i];
+    const double hi = f.h[i], ci = f.c[i], rhoi = f.rho[i];
+    const double alpha = alpha_, beta = beta_, eta2 = eta2_;
+    const auto s = pair_reduce<4, 1>(b.n, [&](std::size_t k, double(&t)[5]) {
       const Index j = b.j[k];
-      const double vx = vxi - v[0][j], vy = vyi - v[1][j], vz = vzi - v[2][j];
-      const double vr = vx * b.dx[k] + vy * b.dy[k] + vz * b.dz[k];
-      if (vr >= 0.0) continue;  // separating pairs feel no viscosity
-      const double hij = 0.5 * (h[i] + h[j]);
-      const double mu = hij * vr / (b.r[k] * b.r[k] + eta2_ * hij * hij);
-      const double cij = 0.5 * (c[i] + c[j]);
-      const double rhoij = 0.5 * (rho[i] + rho[j]);
-      const double mpi = m[j] * (beta_ * mu - alpha_ * cij) * mu / rhoij;
-      ax -= mpi * b.gx[k];
-      ay -= mpi * b.gy[k];
-      az -= mpi * b.gz[k];
-      de += mpi * (vx * b.gx[k] + vy * b.gy[k] + vz * b.gz[k]);
-      mu_max = std::max(mu_max, -mu);
-    }
-    r.a[0] += ax;
-    r.a[1] += ay;
-    r.a[2] += az;
-    r.dedt += 0.5 * de;
-    if (i < mu_max_.size()) mu_max_[i] = mu_max;
+      const double ux = vxi - f.vx[j], uy = vyi - f.vy[j], uz = vzi - f.vz[j];
+      const double vr = ux * b.dx[k] + uy * b.dy[k] + uz * b.dz[k];
+      const double hij = 0.5 * (hi + f.h[j]);
+      const double cij = 0.5 * (ci + f.c[j]);
+      const double rhoij = 0.5 * (rhoi + f.rho[j]);
+      const double num = vr < 0.0 ? hij * vr : 0.0;  // separating pairs: mu = 0, Pi = 0
+      const double den = b.r[k] * b.r[k] + eta2 * hij * hij;
+      const double inv_den = 1.0 / den;
+      const double mu = num * inv_den;
+      const double mpi = f.m[j] * (beta * mu - alpha * cij) * mu / rhoij;
+      t[0] = mpi * b.gx[k];
+      t[1] = mpi * b.gy[k];
+      t[2] = mpi * b.gz[k];
+      t[3] = mpi * (ux * b.gx[k] + uy * b.gy[k] + uz * b.gz[k]);
+      t[4] = -mu;  // largest |mu_ij| of approaching pairs, for max_dt()
+    });
+    r.a[0] -= s[0];
+    r.a[1] -= s[1];
+    r.a[2] -= s[2];
+    r.dedt += 0.5 * s[3];
+    if (i < mu_max_.size()) mu_max_[i] = s[4];
   }
 
   double max_dt(const StepContext& ctx, const Rates&) const override {

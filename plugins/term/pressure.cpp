@@ -7,7 +7,9 @@
 // F_ij is symmetric and grad_i W_ij antisymmetric, so momentum, angular momentum and total
 // energy (kinetic + internal) are conserved pair by pair.
 #include <string>
+#include <vector>
 
+#include "armando/pair_sum.hpp"
 #include "armando/term.hpp"
 
 namespace armando {
@@ -23,6 +25,24 @@ class PressureTerm final : public Term {
   }
   PressureTerm(const Params& p, const ModelContext&) : squares_(p.string("form") == "squares") {}
 
+  // F_ij = P_i + P_j with P = p/rho^2 (squares), or (p_i + p_j)/(rho_i rho_j) = Q_i Q_j
+  // (p_i + p_j) with Q = 1/rho (product): per-particle factors, no division per pair.
+  void begin(const StepContext& ctx) override {
+    const ParticleSet& ps = ctx.ps;
+    const std::size_t n = ps.size();
+    factor_.resize(n);
+    const double* p = ps.p.data();
+    const double* rho = ps.rho.data();
+    double* f = factor_.data();
+    if (squares_) {
+#pragma omp parallel for schedule(static)
+      for (std::size_t i = 0; i < n; ++i) f[i] = p[i] / (rho[i] * rho[i]);
+    } else {
+#pragma omp parallel for schedule(static)
+      for (std::size_t i = 0; i < n; ++i) f[i] = 1.0 / rho[i];
+    }
+  }
+
   void accumulate(std::size_t i, const NeighbourBlock& b, const StepContext& ctx,
                   ParticleRates& r) const override {
     if (squares_)
@@ -33,32 +53,31 @@ class PressureTerm final : public Term {
 
  private:
   template <bool Squares>
-  static void run(std::size_t i, const NeighbourBlock& b, const StepContext& ctx,
-                  ParticleRates& r) {
-    const ParticleSet& ps = ctx.ps;
-    const auto& v = ps.v;
-    const double* m = ps.m.data();
-    const double* p = ps.p.data();
-    const double* rho = ps.rho.data();
-    const double pi = p[i], rhoi = rho[i], pi_rho2 = pi / (rhoi * rhoi);
-    const double vxi = v[0][i], vyi = v[1][i], vzi = v[2][i];
-    double ax = 0.0, ay = 0.0, az = 0.0, de = 0.0;
-    for (std::size_t k = 0; k < b.n; ++k) {
+  void run(std::size_t i, const NeighbourBlock& block, const StepContext& ctx,
+           ParticleRates& r) const {
+    const FieldView f(ctx.ps);
+    const BlockView b(block);
+    const double* fac = factor_.data();
+    const double fi = fac[i], pi = f.p[i];
+    const double vxi = f.vx[i], vyi = f.vy[i], vzi = f.vz[i];
+    const auto s = pair_sums<4>(b.n, [&](std::size_t k, double(&t)[4]) {
       const Index j = b.j[k];
-      const double f = Squares ? pi_rho2 + p[j] / (rho[j] * rho[j]) : (pi + p[j]) / (rhoi * rho[j]);
-      const double mf = m[j] * f;
-      ax -= mf * b.gx[k];
-      ay -= mf * b.gy[k];
-      az -= mf * b.gz[k];
-      de +=
-          mf * ((vxi - v[0][j]) * b.gx[k] + (vyi - v[1][j]) * b.gy[k] + (vzi - v[2][j]) * b.gz[k]);
-    }
-    r.a[0] += ax;
-    r.a[1] += ay;
-    r.a[2] += az;
-    r.dedt += 0.5 * de;
+      const double fij = Squares ? fi + fac[j] : fi * fac[j] * (pi + f.p[j]);
+      const double mf = f.m[j] * fij;
+      t[0] = mf * b.gx[k];
+      t[1] = mf * b.gy[k];
+      t[2] = mf * b.gz[k];
+      t[3] =
+          mf * ((vxi - f.vx[j]) * b.gx[k] + (vyi - f.vy[j]) * b.gy[k] + (vzi - f.vz[j]) * b.gz[k]);
+    });
+    r.a[0] -= s[0];
+    r.a[1] -= s[1];
+    r.a[2] -= s[2];
+    r.dedt += 0.5 * s[3];
   }
 
+  // p/rho^2 (squares) or 1/rho (product) of every particle, ghosts included (begin()).
+  std::vector<double> factor_;
   bool squares_;
 };
 

@@ -291,3 +291,52 @@ TEST(Kernel, UnknownKernelNameListsKnownOnes) {
 }
 
 }  // namespace
+
+TEST(Kernel, BatchShapeIsTheAnalyticKernel) {
+  // The splines' batch forms (what the pair loops use) against their scalar w and dw/q,
+  // over the whole support, across the joins, at tiny q and at q rounded onto the support;
+  // the Gaussian has none and KernelTable::shapes() falls back to the table.
+  for (const Case& c : all_cases()) {
+    const auto k = make_kernel(c.name, c.dim, c.yaml);
+    const double kappa = k->support();
+    std::vector<double> q;
+    for (int i = 0; i <= 3000; ++i) q.push_back(kappa * i / 3000.0);
+    for (double kink : c.kinks)
+      for (double d : {-1e-12, 0.0, 1e-12}) q.push_back(kink + d);
+    q.push_back(1e-9);
+    q.push_back(std::nextafter(kappa, 0.0));
+    std::vector<double> w(q.size(), -1.0), gq(q.size(), -1.0);
+    const bool has_batch = k->shape_batch(q.data(), w.data(), gq.data(), q.size());
+    EXPECT_EQ(has_batch, c.name != "gaussian") << label(c);
+    const armando::KernelTable table(*k);
+    std::vector<double> tw(q.size()), tg(q.size());
+    table.shapes(q.data(), tw.data(), tg.data(), q.size());
+    double max_w = 0.0, max_g = 0.0;
+    for (std::size_t n = 0; n < q.size(); ++n) {
+      max_w = std::max(max_w, std::abs(k->w(q[n])));
+      if (q[n] > 1e-3) max_g = std::max(max_g, std::abs(k->dw(q[n]) / q[n]));
+    }
+    for (std::size_t n = 0; n < q.size(); ++n) {
+      const double qq = q[n];
+      // What KernelTable::shapes() returns is the batch form exactly, or the table.
+      if (has_batch) {
+        EXPECT_EQ(tw[n], w[n]) << label(c) << " q = " << qq;
+        EXPECT_EQ(tg[n], gq[n]) << label(c) << " q = " << qq;
+        EXPECT_NEAR(w[n], k->w(qq), 1e-14 * max_w) << label(c) << " q = " << qq;
+        if (qq > 1e-3) {
+          EXPECT_NEAR(gq[n], k->dw(qq) / qq, 1e-12 * max_g) << label(c) << " q = " << qq;
+        }
+        EXPECT_TRUE(std::isfinite(gq[n])) << label(c) << " q = " << qq;
+      } else if (qq < kappa) {  // at the support itself the table holds the left limit
+        EXPECT_NEAR(tw[n], k->w(qq), 1e-5 * max_w) << label(c) << " q = " << qq;
+      }
+    }
+    if (has_batch) {
+      // At q = 0 the gradient factor is w''(0)-like, finite; the value is the peak.
+      double q0 = 0.0, w0 = 0.0, g0 = 0.0;
+      k->shape_batch(&q0, &w0, &g0, 1);
+      EXPECT_NEAR(w0, k->w(0.0), 1e-15) << label(c);
+      EXPECT_TRUE(std::isfinite(g0)) << label(c);
+    }
+  }
+}

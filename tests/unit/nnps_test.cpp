@@ -10,6 +10,7 @@
 #include <memory>
 #include <numeric>
 #include <random>
+#include <sstream>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -127,14 +128,20 @@ struct Found {
   std::size_t self = 0;
 };
 
-// Neighbours of every particle (ghosts included) through candidates() + fill_block().
-Found search(const NeighbourSearch& nn, const ParticleSet& ps) {
+// Neighbours of every particle (ghosts included) through candidates() + fill_block(), and
+// through the search's own neighbours() after prepare() (the path the simulation takes:
+// the grid streams its cell-ordered copies). Both must give the same block, entry for entry
+// up to order: same j and dx, and r, w and gradient to rounding.
+Found search(NeighbourSearch& nn, const ParticleSet& ps) {
   const TestKernel k(ps.dim);
   const armando::KernelTable kt(k);
   Found f;
   f.pairs.resize(ps.size());
   std::vector<Index> cand;
-  armando::NeighbourBlock block;
+  armando::NeighbourBlock block, streamed;
+  armando::NeighbourScratch scratch;
+  nn.prepare(ps);
+  std::size_t mismatched = 0;
   for (std::size_t i = 0; i < ps.size(); ++i) {
     cand.clear();
     nn.candidates(ps, i, cand);
@@ -147,7 +154,53 @@ Found search(const NeighbourSearch& nn, const ParticleSet& ps) {
     armando::fill_block(ps, kt, i, cand, block);
     f.pairs[i].assign(block.j.begin(), block.j.begin() + static_cast<long>(block.n));
     std::sort(f.pairs[i].begin(), f.pairs[i].end());
+
+    nn.neighbours(ps, kt, i, scratch, streamed);
+    // Entries by j: the streamed block visits the candidates in the same cell order.
+    std::vector<std::size_t> a(block.n), b(streamed.n);
+    std::iota(a.begin(), a.end(), 0u);
+    std::iota(b.begin(), b.end(), 0u);
+    std::sort(a.begin(), a.end(), [&](auto x, auto y) { return block.j[x] < block.j[y]; });
+    std::sort(b.begin(), b.end(), [&](auto x, auto y) { return streamed.j[x] < streamed.j[y]; });
+    // Near the support edge w and g vanish: compare against the block's largest values.
+    double wmax = 1e-300, gmax = 1e-300;
+    for (std::size_t e = 0; e < block.n; ++e) {
+      wmax = std::max(wmax, std::abs(block.w[e]));
+      gmax = std::max(gmax, std::abs(block.gx[e]));
+    }
+    bool same = block.n == streamed.n;
+    for (std::size_t e = 0; same && e < a.size(); ++e) {
+      const std::size_t x = a[e], y = b[e];
+      // r^2 may be summed with or without fused multiply-adds (the vector filter and the
+      // scalar one are compiled apart): r and what follows agree to rounding.
+      same = block.j[x] == streamed.j[y] && block.dx[x] == streamed.dx[y] &&
+             block.dz[x] == streamed.dz[y] &&
+             std::abs(block.r[x] - streamed.r[y]) <= 1e-14 * block.r[x] &&
+             std::abs(block.w[x] - streamed.w[y]) <= 1e-12 * wmax &&
+             std::abs(block.gx[x] - streamed.gx[y]) <= 1e-12 * gmax;
+    }
+    if (!same && mismatched++ == 0) {
+      std::ostringstream o;
+      o.precision(17);
+      for (std::size_t e = 0; e < std::min(a.size(), b.size()); ++e) {
+        const std::size_t x = a[e], y = b[e];
+        if (block.j[x] != streamed.j[y] || block.dx[x] != streamed.dx[y] ||
+            block.dz[x] != streamed.dz[y] ||
+            std::abs(block.r[x] - streamed.r[y]) > 1e-14 * block.r[x] ||
+            std::abs(block.w[x] - streamed.w[y]) > 1e-12 * wmax ||
+            std::abs(block.gx[x] - streamed.gx[y]) > 1e-12 * gmax) {
+          o << " first difference: j " << block.j[x] << "/" << streamed.j[y] << " dx "
+            << block.dx[x] << "/" << streamed.dx[y] << " r " << block.r[x] << "/" << streamed.r[y]
+            << " w " << block.w[x] << "/" << streamed.w[y] << " gx " << block.gx[x] << "/"
+            << streamed.gx[y] << " dz " << block.dz[x] << "/" << streamed.dz[y];
+          break;
+        }
+      }
+      ADD_FAILURE() << "particle " << i << ": neighbours() gives " << streamed.n
+                    << " entries, candidates() + fill_block() " << block.n << o.str();
+    }
   }
+  EXPECT_EQ(mismatched, 0u) << "particles whose neighbours() block differs";
   return f;
 }
 

@@ -1,6 +1,7 @@
 // Smoothing kernel interface and the tabulated form used in hot loops.
 #pragma once
 
+#include <cstddef>
 #include <vector>
 
 #include "armando/params.hpp"
@@ -23,6 +24,14 @@ class Kernel {
   virtual double support() const = 0;
   virtual double w(double q) const = 0;   // normalised shape
   virtual double dw(double q) const = 0;  // d w / d q
+
+  // w(q) and dw(q)/q for n distances 0 <= q < support() at once (q may round onto the
+  // support), for kernels whose formula is cheaper than a table lookup; false (and nothing
+  // written) when the kernel has no batch form and KernelTable interpolates instead.
+  virtual bool shape_batch(const double* q, double* w, double* gq, std::size_t n) const {
+    (void)q, (void)w, (void)gq, (void)n;
+    return false;
+  }
 
   double W(double r, double h) const;
   double dWdr(double r, double h) const;
@@ -62,6 +71,13 @@ class KernelTable {
     return w * hd;
   }
 
+  // shape() for n values: the kernel's own batch form when it has one (one virtual call),
+  // the table otherwise. w and gq may not alias q.
+  void shapes(const double* q, double* w, double* gq, std::size_t n) const {
+    if (batch_ && batch_->shape_batch(q, w, gq, n)) return;
+    for (std::size_t k = 0; k < n; ++k) w[k] = shape(q[k] < kappa_ ? q[k] : kappa_, gq[k]);
+  }
+
   // The unscaled shape w(q) and dw(q)/q for 0 <= q < support() (the caller checks q):
   // fill_block() scales by 1/h^dim itself, once per block when h is uniform.
   inline double shape(double q, double& gq) const {
@@ -77,6 +93,9 @@ class KernelTable {
   double kappa_ = 2.0;
   double inv_dq_ = 1.0;
   std::vector<double> w_, gq_;  // w(q), dw(q)/q at q = k * dq
+  // The kernel, when it has a batch form; it must outlive the table (the simulation owns
+  // both).
+  const Kernel* batch_ = nullptr;
 };
 
 }  // namespace armando

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "armando/kernel.hpp"
@@ -24,6 +25,18 @@ struct NeighbourBlock {
   void push(Index jj, double ddx, double ddy, double ddz, double rr, double ww, double g);
 };
 
+// Per-thread scratch of the neighbour queries: the candidate list of the default path, and
+// whatever a search keeps between consecutive queries on one thread (consecutive particles
+// mostly share a cell, so a grid reuses that cell's ranges).
+struct NeighbourScratch {
+  std::vector<Index> cand;
+  std::vector<std::uint32_t> ranges;
+  std::size_t key = static_cast<std::size_t>(-1);
+  double reach = -1.0;
+  const void* owner = nullptr;  // the search and build that filled the cache
+  long generation = -1;
+};
+
 // Candidate generator. build() may be called every step or every `refresh` steps; between
 // rebuilds candidates() must still return a superset of the true neighbours (a skin).
 class NeighbourSearch {
@@ -38,6 +51,15 @@ class NeighbourSearch {
   virtual bool needs_rebuild(const ParticleSet& ps, long step) const = 0;
   // Append to `out` every j != i that may lie within kappa*(h_i+h_j)/2 of i.
   virtual void candidates(const ParticleSet& ps, std::size_t i, std::vector<Index>& out) const = 0;
+  // Once per evaluation, after build() when it ran and before any neighbours() call, with
+  // the positions the pair passes will see: a search that keeps its own copies of the
+  // coordinates (in cell order, for streaming) refreshes them here.
+  virtual void prepare(const ParticleSet& ps) { (void)ps; }
+  // The neighbour block of particle i: the exact support test and the kernel. The default
+  // filters candidates() through fill_block(); a search with its own layout overrides it.
+  // One virtual call per particle, never per pair. Thread-safe with one scratch per thread.
+  virtual void neighbours(const ParticleSet& ps, const KernelTable& kt, std::size_t i,
+                          NeighbourScratch& scratch, NeighbourBlock& block) const;
   // A cache-friendly order of the real particles (e.g. by cell), or empty for none.
   virtual std::vector<Index> locality_order(const ParticleSet& ps) const {
     (void)ps;
@@ -45,8 +67,13 @@ class NeighbourSearch {
   }
 };
 
-// Fill `block` for particle i from a candidate list: exact distance check, kernel from table.
+// Fill `block` for particle i from a candidate list: exact distance check, then finish_block().
 void fill_block(const ParticleSet& ps, const KernelTable& kt, std::size_t i,
                 const std::vector<Index>& cand, NeighbourBlock& block);
+
+// Complete a block whose j, dx, dy, dz are set and whose r holds r^2: r, w and the gradient.
+// uniform_h: every neighbour has h_j == h_i (then 1/h is one division per block).
+void finish_block(const ParticleSet& ps, const KernelTable& kt, std::size_t i,
+                  NeighbourBlock& block, bool uniform_h);
 
 }  // namespace armando
