@@ -260,8 +260,12 @@ void Simulation::evaluate(double t, double dt) {
                  [&](std::size_t i, const NeighbourBlock& b, Scratch& s) {
                    s.pairs += static_cast<double>(b.n);
                    ParticleRates r;
-                   for (const auto& term : terms_)
-                     if (term->pairwise()) term->accumulate(i, b, ctx, r);
+                   // Fixed particles (walls) keep their place and their energy: only their
+                   // density evolves (DualSPHysics's dynamic boundary), so the force terms,
+                   // whose results would be discarded, are not evaluated for them.
+                   if (moves(ps_.kind[i]))
+                     for (const auto& term : terms_)
+                       if (term->pairwise()) term->accumulate(i, b, ctx, r);
                    if (rate_density) {
                      r.drhodt = continuity->rate(i, b, ctx);
                    } else if (need_rate_for_h_) {

@@ -4,6 +4,7 @@
 // reproduced exactly whatever the particle arrangement, free surfaces included. rho_j are
 // the densities of the state being evaluated (the previous estimate).
 #include "armando/density.hpp"
+#include "armando/pair_sum.hpp"
 
 namespace armando {
 namespace {
@@ -20,14 +21,13 @@ class NormalizedSummationDensity final : public DensityScheme {
     const double* rho = ctx.ps.rho.data();
     double g = 0.0;
     const double w0 = ctx.kernel.eval(0.0, ctx.ps.h[i], g);
-    double num = m[i] * w0;
-    double den = m[i] / rho[i] * w0;
-    for (std::size_t k = 0; k < b.n; ++k) {
-      const Index j = b.j[k];
-      num += m[j] * b.w[k];
-      den += m[j] / rho[j] * b.w[k];
-    }
-    return num / den;
+    const BlockView v(b);
+    const auto s = pair_sums<2>(v.n, [&](std::size_t k, double(&t)[2]) {
+      const Index j = v.j[k];
+      t[0] = m[j] * v.w[k];
+      t[1] = m[j] / rho[j] * v.w[k];
+    });
+    return (m[i] * w0 + s[0]) / (m[i] / rho[i] * w0 + s[1]);
   }
 };
 

@@ -1,6 +1,7 @@
 // Summation density (Monaghan 1992; Liu & Liu 2003 eq. 4.26):
 //   rho_i = m_i W(0, h_i) + sum_j m_j W_ij.
 #include "armando/density.hpp"
+#include "armando/pair_sum.hpp"
 
 namespace armando {
 namespace {
@@ -15,9 +16,10 @@ class SummationDensity final : public DensityScheme {
   double summation(std::size_t i, const NeighbourBlock& b, const StepContext& ctx) const override {
     const double* m = ctx.ps.m.data();
     double g = 0.0;
-    double rho = m[i] * ctx.kernel.eval(0.0, ctx.ps.h[i], g);
-    for (std::size_t k = 0; k < b.n; ++k) rho += m[b.j[k]] * b.w[k];
-    return rho;
+    const double self = m[i] * ctx.kernel.eval(0.0, ctx.ps.h[i], g);
+    const BlockView v(b);
+    return self +
+           pair_sums<1>(v.n, [&](std::size_t k, double(&t)[1]) { t[0] = m[v.j[k]] * v.w[k]; })[0];
   }
 };
 

@@ -76,8 +76,9 @@ class LinkedList final : public NeighbourSearch {
     if (built_ && ps.size() == grid_.count()) grid_.sync(ps);
   }
 
-  // Streams the cell-ordered copies range by range (range_filter.hpp). The ranges of a cell
-  // are kept in the thread's scratch: consecutive particles mostly share a cell.
+  // Streams the cell-ordered copies range by range (range_filter.hpp): the kept slots first,
+  // then dx and r^2 for those. The ranges of a cell are kept in the thread's scratch:
+  // consecutive particles mostly share a cell.
   void neighbours(const ParticleSet& ps, const KernelTable& kt, std::size_t i,
                   NeighbourScratch& scratch, NeighbourBlock& b) const override {
     const double reach = 0.5 * guard_.kappa() * (ps.h[i] + guard_.h_max()) + guard_.skin();
@@ -93,6 +94,7 @@ class LinkedList final : public NeighbourSearch {
         else
           ranges.insert(ranges.end(), {lo, hi_end});
       });
+      nnps::make_chunks(ranges.data(), ranges.size() / 2, scratch.chunk_start, scratch.chunk_count);
       scratch.owner = this;
       scratch.generation = generation_;
       scratch.key = cell;
@@ -110,18 +112,14 @@ class LinkedList final : public NeighbourSearch {
                              grid_.sorted_h()[self],
                              0.5 * kt.support(),
                              self};
-    std::size_t total = 0;
-    for (std::size_t r = 0; r < ranges.size(); r += 2) total += ranges[r + 1] - ranges[r];
-    b.ensure(total + 8);
-    const nnps::RangeOut out{b.j.data(), b.dx.data(), b.dy.data(), b.dz.data(), b.r.data(), 0};
+    const std::size_t nchunks = scratch.chunk_start.size();
+    b.ensure(8 * nchunks + 8);
+    static_assert(sizeof(Index) == sizeof(std::uint32_t), "slots are kept in the j array");
     bool uniform_h = true;
-    std::size_t n = 0;
-    for (std::size_t r = 0; r < ranges.size(); r += 2) {
-      nnps::RangeOut o = out;
-      o.n = n;
-      n = nnps::filter_range(q, ranges[r], ranges[r + 1], o, uniform_h);
-    }
+    const std::size_t n = nnps::filter_chunks(
+        q, scratch.chunk_start.data(), scratch.chunk_count.data(), nchunks, b.j.data(), uniform_h);
     b.n = n;
+    nnps::fill_from_slots(q, n, b.j.data(), b.dx.data(), b.dy.data(), b.dz.data(), b.r.data());
     finish_block(ps, kt, i, b, uniform_h);
   }
 

@@ -1,20 +1,24 @@
-// The distance test over one contiguous range of cell-ordered candidates.
+// The distance test over contiguous ranges of cell-ordered candidates, in two passes.
 //
-// For slots k in [lo, hi_end) of the sorted coordinate copies, a candidate is kept when
-// r^2 < (kappa (h_i + h_k)/2)^2 and k != self; its particle index (index[k]), dx = x_i - x_k
-// and r^2 are written
-// at out.n, out.n + 1, ... (the caller leaves 8 spare entries after the range's length:
-// the vector form stores whole registers). Returns the new count and clears `uniform_h`
-// when some candidate has h_k != h_i.
+// filter_range(): for slots k in [lo, hi_end) of the sorted coordinate copies, keep k when
+// r^2 < (kappa (h_i + h_k)/2)^2 and k != self, writing the kept slots at slots[n], ... (the
+// caller leaves 8 spare entries after the range's length: the vector form stores whole
+// registers). Returns the new count and clears `uniform_h` when some candidate has h_k != h_i.
+// Only the slot is stored: about one candidate in three is kept, and packing more arrays per
+// candidate costs more than recomputing dx for the kept ones.
 //
-// With AVX-512 (F and VL) eight candidates go through one register pass and the kept ones
-// are packed with register compresses; otherwise a scalar loop keeps a candidate by
-// advancing the write index (branch-free: about one candidate in three is a neighbour, a
-// pattern no branch predictor learns). Both give the same entries in the same order.
+// fill_from_slots(): for the kept slots, the particle index, dx = x_i - x_k and r^2 (the same
+// expressions as the test, so a kept pair is inside the support with these values too).
+//
+// With AVX-512 (F and VL) eight candidates go through one register pass and the kept slots
+// are packed with a register compress; otherwise a scalar loop keeps a candidate by
+// advancing the write index (branch-free: the kept/rejected pattern is random). Both keep
+// the same slots in the same order.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
+#include <vector>
 
 #if defined(__AVX512F__) && defined(__AVX512VL__)
 #include <immintrin.h>
@@ -25,45 +29,29 @@
 
 namespace armando::nnps {
 
-struct RangeOut {
-  Index* j;
-  double *dx, *dy, *dz, *r2;
-  std::size_t n;
-};
-
 struct RangeQuery {
   const double *x, *y, *z, *h;  // sorted copies
-  const Index* index;            // particle index of each slot
+  const Index* index;           // particle index of each slot
   double xi, yi, zi, hi;
   double half_kappa;
   std::uint32_t self;  // i's own slot
 };
 
 inline std::size_t filter_range_scalar(const RangeQuery& q, std::uint32_t lo, std::uint32_t hi_end,
-                                       RangeOut o, bool& uniform_h) {
+                                       std::uint32_t* slots, std::size_t n, bool& uniform_h) {
   const double* __restrict X = q.x;
   const double* __restrict Y = q.y;
   const double* __restrict Z = q.z;
   const double* __restrict H = q.h;
-  const Index* __restrict I = q.index;
-  Index* __restrict J = o.j;
-  double* __restrict DX = o.dx;
-  double* __restrict DY = o.dy;
-  double* __restrict DZ = o.dz;
-  double* __restrict R = o.r2;
+  std::uint32_t* __restrict S = slots;
   const double xi = q.xi, yi = q.yi, zi = q.zi, hi = q.hi, half_kappa = q.half_kappa;
   const std::uint32_t self = q.self;
-  std::size_t n = o.n;
   bool uni = true;
   for (std::uint32_t k = lo; k < hi_end; ++k) {
     const double ddx = xi - X[k], ddy = yi - Y[k], ddz = zi - Z[k];
     const double r2 = ddx * ddx + ddy * ddy + ddz * ddz;
     const double s = half_kappa * (hi + H[k]);
-    J[n] = I[k];
-    DX[n] = ddx;
-    DY[n] = ddy;
-    DZ[n] = ddz;
-    R[n] = r2;
+    S[n] = k;
     n += static_cast<std::size_t>((r2 < s * s) & (k != self));
     uni &= H[k] == hi;
   }
@@ -73,20 +61,17 @@ inline std::size_t filter_range_scalar(const RangeQuery& q, std::uint32_t lo, st
 
 #ifdef ARMANDO_RANGE_FILTER_AVX512
 inline std::size_t filter_range(const RangeQuery& q, std::uint32_t lo, std::uint32_t hi_end,
-                                RangeOut o, bool& uniform_h) {
+                                std::uint32_t* slots, std::size_t n, bool& uniform_h) {
   const __m512d xi = _mm512_set1_pd(q.xi), yi = _mm512_set1_pd(q.yi), zi = _mm512_set1_pd(q.zi);
   const __m512d hi = _mm512_set1_pd(q.hi), hk = _mm512_set1_pd(q.half_kappa);
   const __m256i self = _mm256_set1_epi32(static_cast<int>(q.self));
   const __m256i step = _mm256_set1_epi32(8);
-  __m256i slots = _mm256_add_epi32(_mm256_set1_epi32(static_cast<int>(lo)),
-                                   _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
-  static_assert(sizeof(Index) == 4, "the compress below packs 32-bit indices");
-  std::size_t n = o.n;
+  __m256i k8 = _mm256_add_epi32(_mm256_set1_epi32(static_cast<int>(lo)),
+                                _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
   __mmask8 h_differs = 0;
   for (std::uint32_t k = lo; k < hi_end; k += 8) {
     const std::uint32_t left = hi_end - k;
     const auto live = static_cast<__mmask8>(left >= 8 ? 0xFFu : (1u << left) - 1u);
-    // (r^2 and s are computed in the same order as the scalar form: identical results.)
     const __m512d dx = _mm512_sub_pd(xi, _mm512_maskz_loadu_pd(live, q.x + k));
     const __m512d dy = _mm512_sub_pd(yi, _mm512_maskz_loadu_pd(live, q.y + k));
     const __m512d dz = _mm512_sub_pd(zi, _mm512_maskz_loadu_pd(live, q.z + k));
@@ -95,26 +80,112 @@ inline std::size_t filter_range(const RangeQuery& q, std::uint32_t lo, std::uint
                                      _mm512_mul_pd(dz, dz));
     const __m512d s = _mm512_mul_pd(hk, _mm512_add_pd(hi, h));
     __mmask8 keep = _mm512_mask_cmp_pd_mask(live, r2, _mm512_mul_pd(s, s), _CMP_LT_OQ);
-    keep = static_cast<__mmask8>(keep & ~_mm256_cmpeq_epi32_mask(slots, self));
-    h_differs = static_cast<__mmask8>(h_differs | _mm512_mask_cmp_pd_mask(live, h, hi, _CMP_NEQ_UQ));
-    const __m256i index = _mm256_maskz_loadu_epi32(live, q.index + k);
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(o.j + n),
-                        _mm256_maskz_compress_epi32(keep, index));
-    _mm512_storeu_pd(o.dx + n, _mm512_maskz_compress_pd(keep, dx));
-    _mm512_storeu_pd(o.dy + n, _mm512_maskz_compress_pd(keep, dy));
-    _mm512_storeu_pd(o.dz + n, _mm512_maskz_compress_pd(keep, dz));
-    _mm512_storeu_pd(o.r2 + n, _mm512_maskz_compress_pd(keep, r2));
+    keep = static_cast<__mmask8>(keep & ~_mm256_cmpeq_epi32_mask(k8, self));
+    h_differs =
+        static_cast<__mmask8>(h_differs | _mm512_mask_cmp_pd_mask(live, h, hi, _CMP_NEQ_UQ));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(slots + n),
+                        _mm256_maskz_compress_epi32(keep, k8));
     n += static_cast<std::size_t>(__builtin_popcount(keep));
-    slots = _mm256_add_epi32(slots, step);
+    k8 = _mm256_add_epi32(k8, step);
   }
   uniform_h = uniform_h && h_differs == 0;
   return n;
 }
 #else
 inline std::size_t filter_range(const RangeQuery& q, std::uint32_t lo, std::uint32_t hi_end,
-                                RangeOut o, bool& uniform_h) {
-  return filter_range_scalar(q, lo, hi_end, o, uniform_h);
+                                std::uint32_t* slots, std::size_t n, bool& uniform_h) {
+  return filter_range_scalar(q, lo, hi_end, slots, n, uniform_h);
 }
 #endif
+
+// The ranges of a query cut into chunks of at most 8 slots: chunk c covers slots
+// [start[c], start[c] + count[c]). filter_chunks() runs filter_range()'s test over all of
+// them in one loop (one loop exit per particle instead of one per range of ~20 slots, whose
+// varying lengths the branch predictor cannot learn).
+inline void make_chunks(const std::uint32_t* ranges, std::size_t nranges,
+                        std::vector<std::uint32_t>& start, std::vector<std::uint8_t>& count) {
+  start.clear();
+  count.clear();
+  for (std::size_t r = 0; r < nranges; ++r) {
+    for (std::uint32_t k = ranges[2 * r]; k < ranges[2 * r + 1]; k += 8) {
+      start.push_back(k);
+      count.push_back(
+          static_cast<std::uint8_t>(ranges[2 * r + 1] - k < 8 ? ranges[2 * r + 1] - k : 8));
+    }
+  }
+}
+
+inline std::size_t filter_chunks_scalar(const RangeQuery& q, const std::uint32_t* start,
+                                        const std::uint8_t* count, std::size_t nchunks,
+                                        std::uint32_t* slots, bool& uniform_h) {
+  std::size_t n = 0;
+  for (std::size_t c = 0; c < nchunks; ++c)
+    n = filter_range_scalar(q, start[c], start[c] + count[c], slots, n, uniform_h);
+  return n;
+}
+
+#ifdef ARMANDO_RANGE_FILTER_AVX512
+inline std::size_t filter_chunks(const RangeQuery& q, const std::uint32_t* start,
+                                 const std::uint8_t* count, std::size_t nchunks,
+                                 std::uint32_t* slots, bool& uniform_h) {
+  const __m512d xi = _mm512_set1_pd(q.xi), yi = _mm512_set1_pd(q.yi), zi = _mm512_set1_pd(q.zi);
+  const __m512d hi = _mm512_set1_pd(q.hi), hk = _mm512_set1_pd(q.half_kappa);
+  const __m256i self = _mm256_set1_epi32(static_cast<int>(q.self));
+  const __m256i iota = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  std::size_t n = 0;
+  __mmask8 h_differs = 0;
+  for (std::size_t c = 0; c < nchunks; ++c) {
+    const std::uint32_t k = start[c];
+    const auto live = static_cast<__mmask8>((1u << count[c]) - 1u);
+    const __m256i k8 = _mm256_add_epi32(_mm256_set1_epi32(static_cast<int>(k)), iota);
+    const __m512d dx = _mm512_sub_pd(xi, _mm512_maskz_loadu_pd(live, q.x + k));
+    const __m512d dy = _mm512_sub_pd(yi, _mm512_maskz_loadu_pd(live, q.y + k));
+    const __m512d dz = _mm512_sub_pd(zi, _mm512_maskz_loadu_pd(live, q.z + k));
+    const __m512d h = _mm512_maskz_loadu_pd(live, q.h + k);
+    const __m512d r2 = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)),
+                                     _mm512_mul_pd(dz, dz));
+    const __m512d s = _mm512_mul_pd(hk, _mm512_add_pd(hi, h));
+    __mmask8 keep = _mm512_mask_cmp_pd_mask(live, r2, _mm512_mul_pd(s, s), _CMP_LT_OQ);
+    keep = static_cast<__mmask8>(keep & ~_mm256_cmpeq_epi32_mask(k8, self));
+    h_differs =
+        static_cast<__mmask8>(h_differs | _mm512_mask_cmp_pd_mask(live, h, hi, _CMP_NEQ_UQ));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(slots + n),
+                        _mm256_maskz_compress_epi32(keep, k8));
+    n += static_cast<std::size_t>(__builtin_popcount(keep));
+  }
+  uniform_h = uniform_h && h_differs == 0;
+  return n;
+}
+#else
+inline std::size_t filter_chunks(const RangeQuery& q, const std::uint32_t* start,
+                                 const std::uint8_t* count, std::size_t nchunks,
+                                 std::uint32_t* slots, bool& uniform_h) {
+  return filter_chunks_scalar(q, start, count, nchunks, slots, uniform_h);
+}
+#endif
+
+// Entries [0, n) of a block whose j holds kept slots: j becomes the particle index, and dx,
+// dy, dz and r^2 (into r) are computed from the sorted copies.
+inline void fill_from_slots(const RangeQuery& q, std::size_t n, Index* j, double* dx, double* dy,
+                            double* dz, double* r2) {
+  const double* __restrict X = q.x;
+  const double* __restrict Y = q.y;
+  const double* __restrict Z = q.z;
+  const Index* __restrict I = q.index;
+  Index* __restrict J = j;
+  double* __restrict DX = dx;
+  double* __restrict DY = dy;
+  double* __restrict DZ = dz;
+  double* __restrict R = r2;
+  for (std::size_t e = 0; e < n; ++e) {
+    const Index k = J[e];
+    const double ddx = q.xi - X[k], ddy = q.yi - Y[k], ddz = q.zi - Z[k];
+    DX[e] = ddx;
+    DY[e] = ddy;
+    DZ[e] = ddz;
+    R[e] = ddx * ddx + ddy * ddy + ddz * ddz;
+    J[e] = I[k];
+  }
+}
 
 }  // namespace armando::nnps

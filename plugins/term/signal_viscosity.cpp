@@ -16,6 +16,7 @@
 // Both pair sums are antisymmetric in i, j: momentum and total energy are conserved.
 #include <cmath>
 
+#include "armando/pair_sum.hpp"
 #include "armando/term.hpp"
 
 namespace armando {
@@ -39,43 +40,39 @@ class SignalViscosity final : public Term {
   SignalViscosity(const Params& p, const ModelContext&)
       : alpha_(p.real("alpha")), beta_(p.real("beta")), alpha_u_(p.real("alpha_u")) {}
 
-  void accumulate(std::size_t i, const NeighbourBlock& b, const StepContext& ctx,
+  // Branch-free (selects instead of `continue`), so that pair_sums() vectorises the loop.
+  void accumulate(std::size_t i, const NeighbourBlock& block, const StepContext& ctx,
                   ParticleRates& r) const override {
-    const ParticleSet& ps = ctx.ps;
-    const auto& v = ps.v;
-    const double* m = ps.m.data();
-    const double* rho = ps.rho.data();
-    const double* c = ps.c.data();
-    const double* p = ps.p.data();
-    const double* e = ps.e.data();
-    const double vxi = v[0][i], vyi = v[1][i], vzi = v[2][i];
-    double ax = 0.0, ay = 0.0, az = 0.0, de = 0.0, heat = 0.0;
-    for (std::size_t k = 0; k < b.n; ++k) {
+    const FieldView f(ctx.ps);
+    const BlockView b(block);
+    const double* e = ctx.ps.e.data();
+    const double vxi = f.vx[i], vyi = f.vy[i], vzi = f.vz[i];
+    const double rhoi = f.rho[i], ci = f.c[i], pi = f.p[i], ei = e[i];
+    const double alpha = alpha_, beta = beta_, alpha_u = alpha_u_;
+    const auto s = pair_sums<5>(b.n, [&](std::size_t k, double(&t)[5]) {
       const Index j = b.j[k];
       const double rr = b.r[k];
-      if (rr <= 0.0) continue;  // coincident particles: no direction, no signal
-      const double rhoij = 0.5 * (rho[i] + rho[j]);
-      const double vx = vxi - v[0][j], vy = vyi - v[1][j], vz = vzi - v[2][j];
-      const double w = (vx * b.dx[k] + vy * b.dy[k] + vz * b.dz[k]) / rr;
-      if (w < 0.0) {
-        const double vsig = c[i] + c[j] - beta_ * w;
-        const double mpi = -0.5 * alpha_ * m[j] * vsig * w / rhoij;
-        ax -= mpi * b.gx[k];
-        ay -= mpi * b.gy[k];
-        az -= mpi * b.gz[k];
-        de += mpi * (vx * b.gx[k] + vy * b.gy[k] + vz * b.gz[k]);
-      }
-      if (alpha_u_ > 0.0) {
-        const double vsig_u = std::sqrt(std::abs(p[i] - p[j]) / rhoij);
-        // x_ij . grad_i W_ij / r_ij = dW/dr <= 0: heat flows from the hotter particle.
-        const double dwdr = (b.dx[k] * b.gx[k] + b.dy[k] * b.gy[k] + b.dz[k] * b.gz[k]) / rr;
-        heat += m[j] * vsig_u * (e[i] - e[j]) * dwdr / rhoij;
-      }
-    }
-    r.a[0] += ax;
-    r.a[1] += ay;
-    r.a[2] += az;
-    r.dedt += 0.5 * de + alpha_u_ * heat;
+      // Coincident particles have no direction and feel no signal.
+      const double inv_r = rr > 0.0 ? 1.0 / rr : 0.0;
+      const double rhoij = 0.5 * (rhoi + f.rho[j]);
+      const double vx = vxi - f.vx[j], vy = vyi - f.vy[j], vz = vzi - f.vz[j];
+      const double w = (vx * b.dx[k] + vy * b.dy[k] + vz * b.dz[k]) * inv_r;
+      const double wa = w < 0.0 ? w : 0.0;  // approaching pairs only
+      const double vsig = ci + f.c[j] - beta * wa;
+      const double mpi = -0.5 * alpha * f.m[j] * vsig * wa / rhoij;
+      t[0] = mpi * b.gx[k];
+      t[1] = mpi * b.gy[k];
+      t[2] = mpi * b.gz[k];
+      t[3] = mpi * (vx * b.gx[k] + vy * b.gy[k] + vz * b.gz[k]);
+      // x_ij . grad_i W_ij / r_ij = dW/dr <= 0: heat flows from the hotter particle.
+      const double vsig_u = alpha_u > 0.0 ? std::sqrt(std::abs(pi - f.p[j]) / rhoij) : 0.0;
+      const double dwdr = (b.dx[k] * b.gx[k] + b.dy[k] * b.gy[k] + b.dz[k] * b.gz[k]) * inv_r;
+      t[4] = f.m[j] * vsig_u * (ei - e[j]) * dwdr / rhoij;
+    });
+    r.a[0] -= s[0];
+    r.a[1] -= s[1];
+    r.a[2] -= s[2];
+    r.dedt += 0.5 * s[3] + alpha_u_ * s[4];
   }
 
  private:

@@ -20,7 +20,7 @@ TEST(PairSum, SumsAndMaximaOfEveryLengthIncludingTails) {
       a[k] = u(rng);
       b[k] = 1e3 * u(rng);
     }
-    const auto s = pair_reduce<2, 1>(n, [&](std::size_t k, double (&t)[3]) {
+    const auto s = pair_reduce<2, 1>(n, [&](std::size_t k, double(&t)[3]) {
       t[0] = a[k];
       t[1] = a[k] * b[k];
       t[2] = b[k];
@@ -41,7 +41,7 @@ TEST(PairSum, SumsAndMaximaOfEveryLengthIncludingTails) {
     EXPECT_NEAR(s[1], static_cast<double>(sab), 1e-15 * (abs_ab + 1e-300)) << n;
     EXPECT_EQ(s[2], mb) << n;  // a maximum is exact
     // The same block gives the same bits every time (no dependence on anything else).
-    const auto again = pair_sums<1>(n, [&](std::size_t k, double (&t)[1]) { t[0] = a[k]; });
+    const auto again = pair_sums<1>(n, [&](std::size_t k, double(&t)[1]) { t[0] = a[k]; });
     EXPECT_EQ(again[0], s[0]) << n;
   }
 }
@@ -49,7 +49,7 @@ TEST(PairSum, SumsAndMaximaOfEveryLengthIncludingTails) {
 TEST(PairSum, ExactForIntegersAndEachPairCountedOnce) {
   // Integer-valued terms add exactly in any order: the sum of 0..n-1 and the count n.
   for (std::size_t n : {0u, 1u, 7u, 8u, 9u, 16u, 100u, 1001u}) {
-    const auto s = pair_sums<2>(n, [](std::size_t k, double (&t)[2]) {
+    const auto s = pair_sums<2>(n, [](std::size_t k, double(&t)[2]) {
       t[0] = static_cast<double>(k);
       t[1] = 1.0;
     });

@@ -1,6 +1,7 @@
 // The linked-list grid's range filter: its vector form (AVX-512, when compiled in) keeps
-// exactly the candidates the scalar form keeps, in the same order, for every range length
-// (vector tails included), variable h, and the particle's own slot inside the range.
+// exactly the candidates the scalar form and a direct check keep, in the same order, for
+// every range length (vector tails included), variable h, and the particle's own slot inside
+// the range; fill_from_slots() turns them into indices, dx and r^2.
 #include "../../plugins/nnps/range_filter.hpp"
 
 #include <gtest/gtest.h>
@@ -30,33 +31,37 @@ TEST(RangeFilter, VectorAndScalarFormsKeepTheSameCandidates) {
     for (std::uint32_t lo = 0; lo < 20; lo += 3) {
       for (std::uint32_t len = 0; len <= 40; ++len) {
         const std::uint32_t hi_end = lo + len;
-        RangeQuery q{x.data(), y.data(), z.data(), h.data(), index.data(),
-                     x[self],  y[self],  z[self],  h[self],  1.0,          self};
-        std::vector<Index> ja(len + 8), jb(len + 8);
-        std::vector<double> a[4], b[4];
-        for (auto& v : a) v.assign(len + 8, 0.0);
-        for (auto& v : b) v.assign(len + 8, 0.0);
+        RangeQuery q{x.data(), y.data(), z.data(), h.data(), index.data(), x[self],
+                     y[self],  z[self],  h[self],  1.0,      self};
+        std::vector<std::uint32_t> sa(len + 8), sb(len + 8);
         bool ua = true, ub = true;
-        const std::size_t na = filter_range(
-            q, lo, hi_end, {ja.data(), a[0].data(), a[1].data(), a[2].data(), a[3].data(), 0},
-            ua);
-        const std::size_t nb = filter_range_scalar(
-            q, lo, hi_end, {jb.data(), b[0].data(), b[1].data(), b[2].data(), b[3].data(), 0},
-            ub);
+        const std::size_t na = filter_range(q, lo, hi_end, sa.data(), 0, ua);
+        const std::size_t nb = filter_range_scalar(q, lo, hi_end, sb.data(), 0, ub);
         ASSERT_EQ(na, nb) << "lo " << lo << " len " << len << " self " << self;
         EXPECT_EQ(ua, ub);
-        std::size_t direct = 0;
+        std::vector<std::uint32_t> direct;
         for (std::uint32_t k = lo; k < hi_end; ++k) {
           const double dx = x[self] - x[k], dy = y[self] - y[k], dz = z[self] - z[k];
           const double s = 1.0 * (h[self] + h[k]);  // half_kappa 1 (kappa = 2)
-          direct += static_cast<std::size_t>(k != self && dx * dx + dy * dy + dz * dz < s * s);
+          if (k != self && dx * dx + dy * dy + dz * dz < s * s) direct.push_back(k);
         }
-        EXPECT_EQ(na, direct);
+        ASSERT_EQ(na, direct.size());
         for (std::size_t e = 0; e < na; ++e) {
-          EXPECT_EQ(ja[e], jb[e]);
-          EXPECT_NE(ja[e], index[self]);
-          for (int c = 0; c < 3; ++c) EXPECT_EQ(a[c][e], b[c][e]);
-          EXPECT_NEAR(a[3][e], b[3][e], 1e-15);
+          EXPECT_EQ(sa[e], sb[e]);
+          EXPECT_EQ(sa[e], direct[e]);
+        }
+        // The kept slots become particle indices with dx and r^2 from the same copies.
+        std::vector<Index> j(sa.begin(), sa.end());
+        std::vector<double> dx(na + 1), dy(na + 1), dz(na + 1), r2(na + 1);
+        fill_from_slots(q, na, j.data(), dx.data(), dy.data(), dz.data(), r2.data());
+        for (std::size_t e = 0; e < na; ++e) {
+          const std::uint32_t k = sa[e];
+          EXPECT_EQ(j[e], index[k]);
+          EXPECT_EQ(dx[e], x[self] - x[k]);
+          EXPECT_EQ(dz[e], z[self] - z[k]);
+          const double s = h[self] + h[k];
+          EXPECT_LT(r2[e], s * s * (1 + 1e-15));
+          EXPECT_NEAR(r2[e], dx[e] * dx[e] + dy[e] * dy[e] + dz[e] * dz[e], 1e-15);
         }
         kept_total += na;
       }

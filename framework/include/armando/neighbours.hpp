@@ -30,7 +30,8 @@ struct NeighbourBlock {
 // mostly share a cell, so a grid reuses that cell's ranges).
 struct NeighbourScratch {
   std::vector<Index> cand;
-  std::vector<std::uint32_t> ranges;
+  std::vector<std::uint32_t> ranges, chunk_start;
+  std::vector<std::uint8_t> chunk_count;
   std::size_t key = static_cast<std::size_t>(-1);
   double reach = -1.0;
   const void* owner = nullptr;  // the search and build that filled the cache

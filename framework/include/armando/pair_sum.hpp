@@ -60,7 +60,7 @@ template <std::size_t S, std::size_t X, class F>
 inline std::array<double, S + X> pair_reduce(std::size_t n, F&& f) {
   constexpr std::size_t M = S + X;
   double acc[M][kLanes] = {};
-  auto add = [&acc](std::size_t l, const double (&t)[M]) {
+  auto add = [&acc](std::size_t l, const double(&t)[M]) {
     for (std::size_t m = 0; m < S; ++m) acc[m][l] += t[m];
     for (std::size_t m = S; m < M; ++m) acc[m][l] = t[m] > acc[m][l] ? t[m] : acc[m][l];
   };
