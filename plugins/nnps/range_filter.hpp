@@ -1,9 +1,9 @@
 // The distance test over contiguous ranges of cell-ordered candidates, in two passes.
 //
-// filter_range(): for slots k in [lo, hi_end) of the sorted coordinate copies, keep k when
-// r^2 < (kappa (h_i + h_k)/2)^2 and k != self, writing the kept slots at slots[n], ... (the
-// caller leaves 8 spare entries after the range's length: the vector form stores whole
-// registers). Returns the new count and clears `uniform_h` when some candidate has h_k != h_i.
+// filter_chunks(): for slots k of the sorted coordinate copies, given as chunks of at most 8,
+// keep k when r^2 < (kappa (h_i + h_k)/2)^2 and k != self, writing the kept slots at
+// slots[0], slots[1], ... (room for 8 per chunk: the vector form stores whole registers).
+// Returns the count and clears `uniform_h` when some candidate has h_k != h_i.
 // Only the slot is stored: about one candidate in three is kept, and packing more arrays per
 // candidate costs more than recomputing dx for the kept ones.
 //
@@ -37,6 +37,7 @@ struct RangeQuery {
   std::uint32_t self;  // i's own slot
 };
 
+// The scalar test over slots [lo, hi_end), appending at slots[n]; returns the new count.
 inline std::size_t filter_range_scalar(const RangeQuery& q, std::uint32_t lo, std::uint32_t hi_end,
                                        std::uint32_t* slots, std::size_t n, bool& uniform_h) {
   const double* __restrict X = q.x;
@@ -58,45 +59,6 @@ inline std::size_t filter_range_scalar(const RangeQuery& q, std::uint32_t lo, st
   uniform_h = uniform_h && uni;
   return n;
 }
-
-#ifdef ARMANDO_RANGE_FILTER_AVX512
-inline std::size_t filter_range(const RangeQuery& q, std::uint32_t lo, std::uint32_t hi_end,
-                                std::uint32_t* slots, std::size_t n, bool& uniform_h) {
-  const __m512d xi = _mm512_set1_pd(q.xi), yi = _mm512_set1_pd(q.yi), zi = _mm512_set1_pd(q.zi);
-  const __m512d hi = _mm512_set1_pd(q.hi), hk = _mm512_set1_pd(q.half_kappa);
-  const __m256i self = _mm256_set1_epi32(static_cast<int>(q.self));
-  const __m256i step = _mm256_set1_epi32(8);
-  __m256i k8 = _mm256_add_epi32(_mm256_set1_epi32(static_cast<int>(lo)),
-                                _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
-  __mmask8 h_differs = 0;
-  for (std::uint32_t k = lo; k < hi_end; k += 8) {
-    const std::uint32_t left = hi_end - k;
-    const auto live = static_cast<__mmask8>(left >= 8 ? 0xFFu : (1u << left) - 1u);
-    const __m512d dx = _mm512_sub_pd(xi, _mm512_maskz_loadu_pd(live, q.x + k));
-    const __m512d dy = _mm512_sub_pd(yi, _mm512_maskz_loadu_pd(live, q.y + k));
-    const __m512d dz = _mm512_sub_pd(zi, _mm512_maskz_loadu_pd(live, q.z + k));
-    const __m512d h = _mm512_maskz_loadu_pd(live, q.h + k);
-    const __m512d r2 = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)),
-                                     _mm512_mul_pd(dz, dz));
-    const __m512d s = _mm512_mul_pd(hk, _mm512_add_pd(hi, h));
-    __mmask8 keep = _mm512_mask_cmp_pd_mask(live, r2, _mm512_mul_pd(s, s), _CMP_LT_OQ);
-    keep = static_cast<__mmask8>(keep & ~_mm256_cmpeq_epi32_mask(k8, self));
-    h_differs =
-        static_cast<__mmask8>(h_differs | _mm512_mask_cmp_pd_mask(live, h, hi, _CMP_NEQ_UQ));
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(slots + n),
-                        _mm256_maskz_compress_epi32(keep, k8));
-    n += static_cast<std::size_t>(__builtin_popcount(keep));
-    k8 = _mm256_add_epi32(k8, step);
-  }
-  uniform_h = uniform_h && h_differs == 0;
-  return n;
-}
-#else
-inline std::size_t filter_range(const RangeQuery& q, std::uint32_t lo, std::uint32_t hi_end,
-                                std::uint32_t* slots, std::size_t n, bool& uniform_h) {
-  return filter_range_scalar(q, lo, hi_end, slots, n, uniform_h);
-}
-#endif
 
 // The ranges of a query cut into chunks of at most 8 slots: chunk c covers slots
 // [start[c], start[c] + count[c]). filter_chunks() runs filter_range()'s test over all of

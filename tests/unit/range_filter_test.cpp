@@ -1,7 +1,7 @@
 // The linked-list grid's range filter: its vector form (AVX-512, when compiled in) keeps
 // exactly the candidates the scalar form and a direct check keep, in the same order, for
-// every range length (vector tails included), variable h, and the particle's own slot inside
-// the range; fill_from_slots() turns them into indices, dx and r^2.
+// ranges of every length cut into 8-slot chunks (partial chunks included), variable h, and
+// the particle's own slot inside a range; fill_from_slots() gives indices, dx and r^2.
 #include "../../plugins/nnps/range_filter.hpp"
 
 #include <gtest/gtest.h>
@@ -16,7 +16,7 @@ namespace {
 TEST(RangeFilter, VectorAndScalarFormsKeepTheSameCandidates) {
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  const std::size_t n = 200;
+  const std::size_t n = 200;  // slots up to 19 + 40 + 30 + 20 are used
   std::vector<double> x(n), y(n), z(n), h(n);
   std::vector<Index> index(n);
   for (std::size_t k = 0; k < n; ++k) {
@@ -33,18 +33,29 @@ TEST(RangeFilter, VectorAndScalarFormsKeepTheSameCandidates) {
         const std::uint32_t hi_end = lo + len;
         RangeQuery q{x.data(), y.data(), z.data(), h.data(), index.data(), x[self],
                      y[self],  z[self],  h[self],  1.0,      self};
-        std::vector<std::uint32_t> sa(len + 8), sb(len + 8);
+        // Two ranges, the second one after a gap, as a grid query gives them.
+        const std::uint32_t ranges[4] = {lo, hi_end, hi_end + 30, hi_end + 30 + len / 2};
+        std::vector<std::uint32_t> start;
+        std::vector<std::uint8_t> count;
+        make_chunks(ranges, 2, start, count);
+        std::size_t covered = 0;
+        for (auto c : count) covered += c;
+        ASSERT_EQ(covered, len + len / 2);
+        std::vector<std::uint32_t> sa(8 * start.size() + 8), sb(8 * start.size() + 8);
         bool ua = true, ub = true;
-        const std::size_t na = filter_range(q, lo, hi_end, sa.data(), 0, ua);
-        const std::size_t nb = filter_range_scalar(q, lo, hi_end, sb.data(), 0, ub);
+        const std::size_t na =
+            filter_chunks(q, start.data(), count.data(), start.size(), sa.data(), ua);
+        const std::size_t nb =
+            filter_chunks_scalar(q, start.data(), count.data(), start.size(), sb.data(), ub);
         ASSERT_EQ(na, nb) << "lo " << lo << " len " << len << " self " << self;
         EXPECT_EQ(ua, ub);
         std::vector<std::uint32_t> direct;
-        for (std::uint32_t k = lo; k < hi_end; ++k) {
-          const double dx = x[self] - x[k], dy = y[self] - y[k], dz = z[self] - z[k];
-          const double s = 1.0 * (h[self] + h[k]);  // half_kappa 1 (kappa = 2)
-          if (k != self && dx * dx + dy * dy + dz * dz < s * s) direct.push_back(k);
-        }
+        for (int r = 0; r < 2; ++r)
+          for (std::uint32_t k = ranges[2 * r]; k < ranges[2 * r + 1]; ++k) {
+            const double dx = x[self] - x[k], dy = y[self] - y[k], dz = z[self] - z[k];
+            const double s = 1.0 * (h[self] + h[k]);  // half_kappa 1 (kappa = 2)
+            if (k != self && dx * dx + dy * dy + dz * dz < s * s) direct.push_back(k);
+          }
         ASSERT_EQ(na, direct.size());
         for (std::size_t e = 0; e < na; ++e) {
           EXPECT_EQ(sa[e], sb[e]);
