@@ -7,29 +7,14 @@ namespace armando {
 
 void NeighbourBlock::reserve(std::size_t k) {
   j.reserve(k);
-  for (auto* a : {&dx, &dy, &dz, &r, &w, &gx, &gy, &gz}) a->reserve(k);
+  for (auto* a : {&dx, &dy, &dz, &dvx, &dvy, &dvz, &r, &w, &gx, &gy, &gz}) a->reserve(k);
 }
 
 void NeighbourBlock::ensure(std::size_t k) {
   if (k <= j.size()) return;
   const std::size_t cap = std::max<std::size_t>(k, 2 * j.size());
   j.resize(cap);
-  for (auto* a : {&dx, &dy, &dz, &r, &w, &gx, &gy, &gz}) a->resize(cap);
-}
-
-void NeighbourBlock::push(Index jj, double ddx, double ddy, double ddz, double rr, double ww,
-                          double g) {
-  if (n == j.size()) ensure(n < 32 ? 64 : 2 * n);
-  j[n] = jj;
-  dx[n] = ddx;
-  dy[n] = ddy;
-  dz[n] = ddz;
-  r[n] = rr;
-  w[n] = ww;
-  gx[n] = ddx * g;
-  gy[n] = ddy * g;
-  gz[n] = ddz * g;
-  ++n;
+  for (auto* a : {&dx, &dy, &dz, &dvx, &dvy, &dvz, &r, &w, &gx, &gy, &gz}) a->resize(cap);
 }
 
 void NeighbourSearch::neighbours(const ParticleSet& ps, const KernelTable& kt, std::size_t i,
@@ -97,6 +82,21 @@ void finish_block(const ParticleSet& ps, const KernelTable& kt, std::size_t i,
   double* __restrict GX = block.gx.data();
   double* __restrict GY = block.gy.data();
   double* __restrict GZ = block.gz.data();
+  {
+    const double* __restrict VX = ps.v[0].data();
+    const double* __restrict VY = ps.v[1].data();
+    const double* __restrict VZ = ps.v[2].data();
+    double* __restrict DVX = block.dvx.data();
+    double* __restrict DVY = block.dvy.data();
+    double* __restrict DVZ = block.dvz.data();
+    const double vxi = VX[i], vyi = VY[i], vzi = VZ[i];
+    for (std::size_t k = 0; k < n; ++k) {
+      const Index j = J[k];
+      DVX[k] = vxi - VX[j];
+      DVY[k] = vyi - VY[j];
+      DVZ[k] = vzi - VZ[j];
+    }
+  }
   const int dim = kt.dim();
   auto power = [dim](double inv_h) {
     double hd = inv_h;

@@ -17,11 +17,9 @@ class ContinuityDensity final : public DensityScheme {
   double rate(std::size_t i, const NeighbourBlock& block, const StepContext& ctx) const override {
     const FieldView f(ctx.ps);
     const BlockView b(block);
-    const double vxi = f.vx[i], vyi = f.vy[i], vzi = f.vz[i];
+    (void)i;  // v_i - v_j is in the block
     return pair_sums<1>(b.n, [&](std::size_t k, double(&t)[1]) {
-      const Index j = b.j[k];
-      t[0] = f.m[j] *
-             ((vxi - f.vx[j]) * b.gx[k] + (vyi - f.vy[j]) * b.gy[k] + (vzi - f.vz[j]) * b.gz[k]);
+      t[0] = f.m[b.j[k]] * (b.dvx[k] * b.gx[k] + b.dvy[k] * b.gy[k] + b.dvz[k] * b.gz[k]);
     })[0];
   }
 };

@@ -49,12 +49,11 @@ class ArtificialViscosity final : public Term {
                   ParticleRates& r) const override {
     const FieldView f(ctx.ps);
     const BlockView b(block);
-    const double vxi = f.vx[i], vyi = f.vy[i], vzi = f.vz[i];
     const double hi = f.h[i], ci = f.c[i], rhoi = f.rho[i];
     const double alpha = alpha_, beta = beta_, eta2 = eta2_;
     const auto s = pair_reduce<4, 1>(b.n, [&](std::size_t k, double(&t)[5]) {
       const Index j = b.j[k];
-      const double ux = vxi - f.vx[j], uy = vyi - f.vy[j], uz = vzi - f.vz[j];
+      const double ux = b.dvx[k], uy = b.dvy[k], uz = b.dvz[k];
       const double vr = ux * b.dx[k] + uy * b.dy[k] + uz * b.dz[k];
       const double hij = 0.5 * (hi + f.h[j]);
       const double cij = 0.5 * (ci + f.c[j]);

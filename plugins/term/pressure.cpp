@@ -59,7 +59,6 @@ class PressureTerm final : public Term {
     const BlockView b(block);
     const double* fac = factor_.data();
     const double fi = fac[i], pi = f.p[i];
-    const double vxi = f.vx[i], vyi = f.vy[i], vzi = f.vz[i];
     const auto s = pair_sums<4>(b.n, [&](std::size_t k, double(&t)[4]) {
       const Index j = b.j[k];
       const double fij = Squares ? fi + fac[j] : fi * fac[j] * (pi + f.p[j]);
@@ -67,8 +66,7 @@ class PressureTerm final : public Term {
       t[0] = mf * b.gx[k];
       t[1] = mf * b.gy[k];
       t[2] = mf * b.gz[k];
-      t[3] =
-          mf * ((vxi - f.vx[j]) * b.gx[k] + (vyi - f.vy[j]) * b.gy[k] + (vzi - f.vz[j]) * b.gz[k]);
+      t[3] = mf * (b.dvx[k] * b.gx[k] + b.dvy[k] * b.gy[k] + b.dvz[k] * b.gz[k]);
     });
     r.a[0] -= s[0];
     r.a[1] -= s[1];

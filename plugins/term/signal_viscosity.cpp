@@ -46,7 +46,6 @@ class SignalViscosity final : public Term {
     const FieldView f(ctx.ps);
     const BlockView b(block);
     const double* e = ctx.ps.e.data();
-    const double vxi = f.vx[i], vyi = f.vy[i], vzi = f.vz[i];
     const double rhoi = f.rho[i], ci = f.c[i], pi = f.p[i], ei = e[i];
     const double alpha = alpha_, beta = beta_, alpha_u = alpha_u_;
     const auto s = pair_sums<5>(b.n, [&](std::size_t k, double(&t)[5]) {
@@ -55,7 +54,7 @@ class SignalViscosity final : public Term {
       // Coincident particles have no direction and feel no signal.
       const double inv_r = rr > 0.0 ? 1.0 / rr : 0.0;
       const double rhoij = 0.5 * (rhoi + f.rho[j]);
-      const double vx = vxi - f.vx[j], vy = vyi - f.vy[j], vz = vzi - f.vz[j];
+      const double vx = b.dvx[k], vy = b.dvy[k], vz = b.dvz[k];
       const double w = (vx * b.dx[k] + vy * b.dy[k] + vz * b.dz[k]) * inv_r;
       const double wa = w < 0.0 ? w : 0.0;  // approaching pairs only
       const double vsig = ci + f.c[j] - beta * wa;

@@ -151,6 +151,7 @@ TEST(ContinuityDensity, LinearVelocityFieldGivesMinusRhoDivV) {
     for (std::size_t i = 0; i < L.ps.n_real; ++i)
       for (int a = 0; a < dim; ++a)
         for (int b = 0; b < dim; ++b) L.ps.v[a][i] += A[a][b] * L.ps.x[b][i];
+    L.blocks = all_pairs_blocks(L.ps, L.kt);  // blocks carry v_i - v_j: refill after setting v
     auto s = scheme("continuity", dim);
     const StepContext ctx = L.ctx();
     const double s1 = testing::lattice_moments(CubicSplineKernel(dim), 1.3).s1;

@@ -54,7 +54,12 @@ struct PairSystem {
   std::vector<const Eos*> eos{&water, &oil};
   PairSystem(ParticleSet p) : ps(std::move(p)), kt(CubicSplineKernel(ps.dim)) { rebuild(); }
   void rebuild() { blocks = all_pairs_blocks(ps, kt); }
-  Rates run(const TermList& terms) const { return evaluate(terms, ps, kt, eos, blocks); }
+  // Blocks carry v_i - v_j of the state they were filled from: refill them first, so that a
+  // test may change velocities (or anything else) between runs.
+  Rates run(const TermList& terms) {
+    rebuild();
+    return evaluate(terms, ps, kt, eos, blocks);
+  }
 };
 
 // Totals of a set of rates and the magnitudes they are compared with.

@@ -12,17 +12,18 @@
 namespace armando {
 
 // All neighbours j of one particle i (j != i) within the kernel support kappa * h_ij,
-// h_ij = (h_i + h_j)/2, with the kernel already evaluated. dx = x_i - x_j; grad = grad_i W_ij.
+// h_ij = (h_i + h_j)/2, with the kernel already evaluated. dx = x_i - x_j, dv = v_i - v_j
+// (nearly every pair term needs it: read once here instead of once per term);
+// g = grad_i W_ij.
 struct NeighbourBlock {
   std::size_t n = 0;
   std::vector<Index> j;
-  std::vector<double> dx, dy, dz, r, w, gx, gy, gz;
+  std::vector<double> dx, dy, dz, dvx, dvy, dvz, r, w, gx, gy, gz;
   void clear() { n = 0; }
   void reserve(std::size_t k);
   // Make room for k entries (n is kept): fill_block() sizes a block once per candidate list
   // and then writes the arrays directly.
   void ensure(std::size_t k);
-  void push(Index jj, double ddx, double ddy, double ddz, double rr, double ww, double g);
 };
 
 // Per-thread scratch of the neighbour queries: the candidate list of the default path, and
@@ -72,7 +73,8 @@ class NeighbourSearch {
 void fill_block(const ParticleSet& ps, const KernelTable& kt, std::size_t i,
                 const std::vector<Index>& cand, NeighbourBlock& block);
 
-// Complete a block whose j, dx, dy, dz are set and whose r holds r^2: r, w and the gradient.
+// Complete a block whose j, dx, dy, dz are set and whose r holds r^2: dv, r, w and the
+// gradient.
 // uniform_h: every neighbour has h_j == h_i (then 1/h is one division per block).
 void finish_block(const ParticleSet& ps, const KernelTable& kt, std::size_t i,
                   NeighbourBlock& block, bool uniform_h);

@@ -40,13 +40,16 @@ struct FieldView {
 struct BlockView {
   std::size_t n;
   const Index* j;
-  const double *dx, *dy, *dz, *r, *w, *gx, *gy, *gz;
+  const double *dx, *dy, *dz, *dvx, *dvy, *dvz, *r, *w, *gx, *gy, *gz;
   explicit BlockView(const NeighbourBlock& b)
       : n(b.n),
         j(b.j.data()),
         dx(b.dx.data()),
         dy(b.dy.data()),
         dz(b.dz.data()),
+        dvx(b.dvx.data()),
+        dvy(b.dvy.data()),
+        dvz(b.dvz.data()),
         r(b.r.data()),
         w(b.w.data()),
         gx(b.gx.data()),
