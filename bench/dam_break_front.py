@@ -3,9 +3,10 @@
 
 Front = largest x of the fluid particles (kind 0) in each snapshot, measured from the wall
 at x = 0, in units of the column length L = 0.4 m, against T = t sqrt(2 g / L) (Martin &
-Moyce 1952; Koshizuka & Oka 1996). Plotted beside Ritter's shallow-water front
-x = L + 2 sqrt(g H) t, the upper bound for an ideal fluid, and Martin & Moyce's measured
-fronts for a column twice as high as wide (n^2 = 2; values as read from their Fig. / as
+Moyce 1952; Koshizuka & Oka 1996), and the fluid particles outside the tank interior or
+inside the obstacle (through a wall layer: should stay 0). Plotted beside Ritter's
+shallow-water front x = L + 2 sqrt(g H) t, the upper bound for an ideal fluid, and Martin &
+Moyce's measured fronts for a column twice as high as wide (n^2 = 2; values as read from their Fig. / as
 tabulated in SPH validation papers -- approximate, and for another aspect ratio than the
 0.3 m x 0.4 m column here). The front hits the obstacle at x = 0.9 m (x/L = 2.25).
 
@@ -27,19 +28,31 @@ MARTIN_MOYCE = [(0.41, 1.11), (0.84, 1.22), (1.19, 1.44), (1.43, 1.67), (1.63, 1
 
 
 
+# Tank interior and obstacle (m): a fluid particle outside the one or inside the other has
+# gone through a wall layer.
+TANK = ((0.0, 1.598), (0.0, 0.6715), (0.0, 10.0))
+OBSTACLE = ((0.901, 1.02), (0.238, 0.357), (0.0, 0.4505))
+
+
 def front(outdir, dt):
+    """(t, x_front, fluid particles that went through a wall) per snapshot."""
     rows = []
     for f in sorted(glob.glob(os.path.join(outdir, "*_[0-9][0-9][0-9][0-9][0-9][0-9].csv"))):
         step = int(re.search(r"_(\d{6})\.csv$", f).group(1))
-        xmax = -1e9
+        xmax, escaped = -1e9, 0
         with open(f) as fh:
             r = csv.reader(fh)
             head = next(r)
-            ix, ik = head.index("x"), head.index("kind")
+            ix, iy, iz, ik = head.index("x"), head.index("y"), head.index("z"), head.index("kind")
             for row in r:
-                if int(float(row[ik])) == 0:
-                    xmax = max(xmax, float(row[ix]))
-        rows.append((step * dt, xmax))
+                if int(float(row[ik])) != 0:
+                    continue
+                p = (float(row[ix]), float(row[iy]), float(row[iz]))
+                xmax = max(xmax, p[0])
+                outside = any(not (lo <= c <= hi) for c, (lo, hi) in zip(p, TANK))
+                inside = all(lo < c < hi for c, (lo, hi) in zip(p, OBSTACLE))
+                escaped += int(outside or inside)
+        rows.append((step * dt, xmax, escaped))
     return rows
 
 
@@ -58,10 +71,11 @@ def main():
     for k, d in enumerate(a.outdirs):
         rows = front(d, a.dt[k] if k < len(a.dt) else a.dt[-1])
         lab = a.labels[k] if a.labels and k < len(a.labels) else d
-        print(f"# {lab}\n# t [s]  x_front [m]  T  Z")
-        for t, x in rows:
-            print(f"{t:.3f} {x:.4f} {t * tscale:.3f} {x / L:.3f}")
-        ax.plot([t * tscale for t, _ in rows], [x / L for _, x in rows], "o-", ms=3, label=f"armando, {lab}")
+        print(f"# {lab}\n# t [s]  x_front [m]  T  Z  through-wall")
+        for t, x, esc in rows:
+            print(f"{t:.3f} {x:.4f} {t * tscale:.3f} {x / L:.3f} {esc}")
+        ax.plot([t * tscale for t, _, _ in rows], [x / L for _, x, _ in rows], "o-", ms=3,
+                label=f"armando, {lab}")
     T = [0.1 * i for i in range(0, 60)]
     ax.plot(T, [1 + math.sqrt(2 * H / L) * t for t in T], "k--", lw=1, label="Ritter (shallow water), H/L = 0.75")
     ax.plot(*zip(*MARTIN_MOYCE), "ks", mfc="none", label="Martin & Moyce 1952, n$^2$ = 2 (approx.)")

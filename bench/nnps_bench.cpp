@@ -1,6 +1,7 @@
 // Neighbour search micro-benchmarks on 3D lattices: grid build time, and one full pass of
-// candidates() + fill_block() over every particle with OpenMP (pairs/s), for one to three
-// cells per support and for particles in lattice, shuffled or cell (locality_order) order.
+// neighbour blocks over every particle with OpenMP (pairs/s), through candidates() +
+// fill_block() or through the grid's streamed neighbours(), for one to three cells per
+// support and for particles in lattice, shuffled or cell (locality_order) order.
 // Times and rates are per process CPU second (all threads): on a shared machine that is
 // steadier than wall time; the wall time column is printed beside it.
 //
@@ -88,9 +89,11 @@ void BM_GridBuild(benchmark::State& state) {
 }
 
 // Args: lattice side, 100 h/dx, cells per support, order (0 lattice, 1 shuffled,
-// 2 shuffled then sorted by locality_order()).
+// 2 shuffled then sorted by locality_order()), path (0: candidates() + fill_block(), the
+// generic route; 1: the grid's own neighbours() after prepare(), the route runs take).
 void BM_NeighbourPass(benchmark::State& state) {
   const int order = int(state.range(3));
+  const bool streamed = state.range(4) == 1;
   ParticleSet ps = lattice(int(state.range(0)), state.range(1) / 100.0, order == 0 ? 0 : 1);
   auto grid = make_grid(int(state.range(2)));
   grid->build(ps, kKappa);
@@ -104,19 +107,24 @@ void BM_NeighbourPass(benchmark::State& state) {
   long pairs = 0, cands = 0;
   for (auto _ : state) {
     pairs = cands = 0;
+    if (streamed) grid->prepare(ps);
 #pragma omp parallel reduction(+ : pairs, cands)
     {
-      std::vector<Index> cand;
+      armando::NeighbourScratch scratch;
       armando::NeighbourBlock block;
-      cand.reserve(1024);
+      scratch.cand.reserve(1024);
       block.reserve(512);
 #pragma omp for schedule(dynamic, 256)
       for (long i = 0; i < n; ++i) {
-        cand.clear();
-        grid->candidates(ps, std::size_t(i), cand);
-        armando::fill_block(ps, kt, std::size_t(i), cand, block);
+        if (streamed) {
+          grid->neighbours(ps, kt, std::size_t(i), scratch, block);
+        } else {
+          scratch.cand.clear();
+          grid->candidates(ps, std::size_t(i), scratch.cand);
+          armando::fill_block(ps, kt, std::size_t(i), scratch.cand, block);
+          cands += long(scratch.cand.size());
+        }
         pairs += long(block.n);
-        cands += long(cand.size());
       }
     }
     benchmark::DoNotOptimize(pairs);
@@ -124,7 +132,7 @@ void BM_NeighbourPass(benchmark::State& state) {
   state.counters["pairs_per_s"] =
       benchmark::Counter(double(pairs), benchmark::Counter::kIsIterationInvariantRate);
   state.counters["neighbours"] = double(pairs) / double(n);
-  state.counters["cand_per_nb"] = double(cands) / double(pairs);
+  if (!streamed) state.counters["cand_per_nb"] = double(cands) / double(pairs);
   state.counters["threads"] = omp_get_max_threads();
 }
 
@@ -163,11 +171,11 @@ BENCHMARK(BM_GridBuild)
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime();
 BENCHMARK(BM_NeighbourPass)
-    ->ArgNames({"side", "h100", "cps", "order"})
-    ->ArgsProduct({{46}, {120, 201}, {1, 2, 3}, {0}})
-    ->Args({46, 201, 2, 1})
-    ->Args({46, 201, 2, 2})
-    ->Args({100, 120, 2, 0})
+    ->ArgNames({"side", "h100", "cps", "order", "path"})
+    ->ArgsProduct({{46}, {120, 201}, {1, 2, 3}, {0}, {0, 1}})
+    ->Args({46, 201, 2, 1, 1})
+    ->Args({46, 201, 2, 2, 1})
+    ->Args({100, 120, 2, 0, 1})
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime();
 BENCHMARK(BM_CandidatesOnly)

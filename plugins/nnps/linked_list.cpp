@@ -1,5 +1,11 @@
 // nnps/linked_list: a cell grid rebuilt by counting sort; candidates of a particle are the
-// particles of the cells within its search reach, copied row by row.
+// particles of the cells within its search reach, which are contiguous rows of cells.
+//
+// Pair passes take neighbours(): the grid keeps x, y, z and h in cell order (refreshed by
+// prepare() every evaluation), so a query streams those rows through the range filter
+// (AVX-512 when compiled in) with no index lists; the rows of a cell are worked out once per
+// thread and reused by the next particles of the same cell. candidates() still lists the
+// indices for the generic route (tests, fill_block()).
 //
 // Reach of particle i: kappa (h_i + h_max)/2 + skin, with h_max the largest h (ghosts
 // included) at the last build, so variable h is exact. Cells have edge
