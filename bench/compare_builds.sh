@@ -1,0 +1,52 @@
+#!/bin/bash
+# Interleaved speed comparison of two armando builds on the benchmark cases: on a shared,
+# noisy machine only runs taken in the same loop are comparable. Prints one line per run
+# (label, threads, particles, particle-steps/s, pairs/s, neighbours, peak RSS, phases) and
+# the medians per label and thread count.
+#
+#   bench/compare_builds.sh OLD_BUILD NEW_BUILD [repeats]     e.g. /tmp/base build 3
+set -euo pipefail
+old=${1:?old build folder}
+new=${2:?new build folder}
+repeats=${3:-3}
+here=$(cd "$(dirname "$0")/.." && pwd)
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+log="$tmp/runs.txt"
+
+run() {  # build label threads case [--set ...]
+  local build=$1 label=$2 threads=$3 case=$4
+  shift 4
+  OMP_NUM_THREADS=$threads "$build/bin/armando" run "$here/$case" --steps 10 --quiet \
+    --output "$tmp/out" --summary-json "$tmp/s.json" "$@" >/dev/null
+  python3 - "$tmp/s.json" "$label" "$threads" <<'PY' | tee -a "$log"
+import json, sys
+d = json.load(open(sys.argv[1]))
+print(sys.argv[2], sys.argv[3], d["particles"], "%.4e" % d["particle_steps_per_s"],
+      "%.4e" % d["pairs_per_s"], "%.1f" % d["mean_neighbours"], d["peak_rss_bytes"],
+      json.dumps(d["phases"]))
+PY
+}
+
+for r in $(seq "$repeats"); do
+  for t in 2 1; do
+    for b in old new; do
+      build=$old
+      [ "$b" = new ] && build=$new
+      run "$build" "${b}_dam_break" "$t" bench/dam_break_3d.yaml
+      run "$build" "${b}_mercury_nxy32" "$t" bench/mercury_cylinder_3d.yaml \
+        --set particles.0.dx=0.000625
+    done
+  done
+done
+
+python3 - "$log" <<'PY'
+import collections, statistics, sys
+runs = collections.defaultdict(list)
+for line in open(sys.argv[1]):
+    p = line.split()
+    runs[(p[0], p[1])].append(float(p[3]))
+print("\nmedian particle-steps/s")
+for (label, threads), v in sorted(runs.items()):
+    print(f"  {label:22s} {threads} threads  {statistics.median(v):.3e}  ({len(v)} runs)")
+PY
