@@ -126,7 +126,7 @@ void finish_block(const ParticleSet& ps, const KernelTable& kt, std::size_t i,
       const double r = std::sqrt(R[k]);
       const double inv_h = 1.0 / (0.5 * (hi + H[J[k]]));
       R[k] = r;
-      GX[k] = inv_h;
+      GX[k] = inv_h;      // 1/h_ij, overwritten below
       GY[k] = r * inv_h;  // q
     }
     kt.shapes(GY, W, GZ, n);

@@ -13,6 +13,7 @@
 
 #include "armando/io/atomic_file.hpp"
 #include "armando/io/checkpoint.hpp"
+#include "armando/pair_sum.hpp"
 #include "armando/setup.hpp"
 
 namespace armando {
@@ -269,16 +270,9 @@ void Simulation::evaluate(double t, double dt) {
                    if (rate_density) {
                      r.drhodt = continuity->rate(i, b, ctx);
                    } else if (need_rate_for_h_) {
-                     // dh/dt needs drho/dt even when density comes from summation: continuity
-                     // estimate.
-                     double d = 0;
-                     for (std::size_t k = 0; k < b.n; ++k) {
-                       const Index j = b.j[k];
-                       d += ps_.m[j] * ((ps_.v[0][i] - ps_.v[0][j]) * b.gx[k] +
-                                        (ps_.v[1][i] - ps_.v[1][j]) * b.gy[k] +
-                                        (ps_.v[2][i] - ps_.v[2][j]) * b.gz[k]);
-                     }
-                     r.drhodt = d;
+                     // dh/dt needs drho/dt even when density comes from summation: the
+                     // continuity estimate.
+                     r.drhodt = continuity_sum(ps_, b);
                    }
                    for (int k = 0; k < 3; ++k) {
                      rates_.a[k][i] = r.a[k];

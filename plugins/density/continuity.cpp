@@ -14,13 +14,8 @@ class ContinuityDensity final : public DensityScheme {
 
   bool is_summation() const override { return false; }
 
-  double rate(std::size_t i, const NeighbourBlock& block, const StepContext& ctx) const override {
-    const FieldView f(ctx.ps);
-    const BlockView b(block);
-    (void)i;  // v_i - v_j is in the block
-    return pair_sums<1>(b.n, [&](std::size_t k, double(&t)[1]) {
-      t[0] = f.m[b.j[k]] * (b.dvx[k] * b.gx[k] + b.dvy[k] * b.gy[k] + b.dvz[k] * b.gz[k]);
-    })[0];
+  double rate(std::size_t, const NeighbourBlock& b, const StepContext& ctx) const override {
+    return continuity_sum(ctx.ps, b);  // v_i - v_j is in the block
   }
 };
 

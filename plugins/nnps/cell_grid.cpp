@@ -93,7 +93,6 @@ void CellGrid::build(const ParticleSet& ps, std::size_t count, int dim, const Bo
   }
   for (std::size_t c = ncells; c > 0; --c) start_[c] = start_[c - 1];
   start_[0] = 0;
-  sync(ps);
 }
 
 void CellGrid::gather(std::size_t i, double reach, std::vector<Index>& out) const {

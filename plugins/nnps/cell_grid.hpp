@@ -45,8 +45,7 @@ class CellGrid {
   void for_each_range(std::size_t i, double reach, F&& f) const;
 
   // Copy x, y, z and h of the binned particles into sorted() order, so that a query streams
-  // contiguous memory; build() calls it, and a caller whose particles moved since calls it
-  // again. OpenMP-parallel.
+  // contiguous memory: after build() and whenever the particles moved. OpenMP-parallel.
   void sync(const ParticleSet& ps);
   const double* sorted_x(int d) const { return xs_[static_cast<std::size_t>(d)].data(); }
   const double* sorted_h() const { return hs_.data(); }

@@ -19,6 +19,7 @@
 // with the same count are kept if they moved less than the skin allows.
 #include <algorithm>
 #include <cstdint>
+#include <stdexcept>
 #include <vector>
 
 #include "armando/neighbours.hpp"
@@ -78,8 +79,12 @@ class LinkedList final : public NeighbourSearch {
   }
 
   void prepare(const ParticleSet& ps) override {
-    // The positions the pair passes see, in cell order (~1 ms per 200k particles).
-    if (built_ && ps.size() == grid_.count()) grid_.sync(ps);
+    // The positions the pair passes see, in cell order (~1 ms per 200k particles); the
+    // only copy per evaluation, rebuild or not.
+    if (built_ && ps.size() == grid_.count()) {
+      grid_.sync(ps);
+      synced_generation_ = generation_;
+    }
   }
 
   // Streams the cell-ordered copies range by range (range_filter.hpp): the kept slots first,
@@ -87,6 +92,8 @@ class LinkedList final : public NeighbourSearch {
   // consecutive particles mostly share a cell.
   void neighbours(const ParticleSet& ps, const KernelTable& kt, std::size_t i,
                   NeighbourScratch& scratch, NeighbourBlock& b) const override {
+    if (synced_generation_ != generation_)
+      throw std::logic_error("nnps/linked_list: neighbours() after build() without prepare()");
     const double reach = 0.5 * guard_.kappa() * (ps.h[i] + guard_.h_max()) + guard_.skin();
     const std::size_t cell = grid_.cell(i);
     auto& ranges = scratch.ranges;
@@ -160,7 +167,8 @@ class LinkedList final : public NeighbourSearch {
   int dim_ = 0;
   std::size_t n_real_ = 0;
   bool built_ = false;
-  long generation_ = 0;  // counts builds: a scratch's cached ranges name the build
+  long generation_ = 0;          // counts builds: a scratch's cached ranges name the build
+  long synced_generation_ = -1;  // the build whose cell-ordered copies prepare() filled
   long built_step_ = 0;
   // needs_rebuild() is const but remembers the step it was last asked about, which is the
   // step the following build() serves. Called from one thread, outside the pair loops.

@@ -168,33 +168,28 @@ Found search(NeighbourSearch& nn, const ParticleSet& ps) {
       wmax = std::max(wmax, std::abs(block.w[e]));
       gmax = std::max(gmax, std::abs(block.gx[e]));
     }
-    bool same = block.n == streamed.n;
-    for (std::size_t e = 0; same && e < a.size(); ++e) {
-      const std::size_t x = a[e], y = b[e];
-      // r^2 may be summed with or without fused multiply-adds (the vector filter and the
-      // scalar one are compiled apart): r and what follows agree to rounding.
-      same = block.j[x] == streamed.j[y] && block.dx[x] == streamed.dx[y] &&
+    // r^2 may be summed with or without fused multiply-adds (the vector filter and the
+    // scalar one are compiled apart): r and what follows agree to rounding.
+    const auto entries_match = [&](std::size_t x, std::size_t y) {
+      return block.j[x] == streamed.j[y] && block.dx[x] == streamed.dx[y] &&
              block.dz[x] == streamed.dz[y] &&
              std::abs(block.r[x] - streamed.r[y]) <= 1e-14 * block.r[x] &&
              std::abs(block.w[x] - streamed.w[y]) <= 1e-12 * wmax &&
              std::abs(block.gx[x] - streamed.gx[y]) <= 1e-12 * gmax;
-    }
+    };
+    std::size_t first_bad = 0;
+    while (first_bad < std::min(a.size(), b.size()) && entries_match(a[first_bad], b[first_bad]))
+      ++first_bad;
+    const bool same = block.n == streamed.n && first_bad == a.size();
     if (!same && mismatched++ == 0) {
       std::ostringstream o;
       o.precision(17);
-      for (std::size_t e = 0; e < std::min(a.size(), b.size()); ++e) {
-        const std::size_t x = a[e], y = b[e];
-        if (block.j[x] != streamed.j[y] || block.dx[x] != streamed.dx[y] ||
-            block.dz[x] != streamed.dz[y] ||
-            std::abs(block.r[x] - streamed.r[y]) > 1e-14 * block.r[x] ||
-            std::abs(block.w[x] - streamed.w[y]) > 1e-12 * wmax ||
-            std::abs(block.gx[x] - streamed.gx[y]) > 1e-12 * gmax) {
-          o << " first difference: j " << block.j[x] << "/" << streamed.j[y] << " dx "
-            << block.dx[x] << "/" << streamed.dx[y] << " r " << block.r[x] << "/" << streamed.r[y]
-            << " w " << block.w[x] << "/" << streamed.w[y] << " gx " << block.gx[x] << "/"
-            << streamed.gx[y] << " dz " << block.dz[x] << "/" << streamed.dz[y];
-          break;
-        }
+      if (first_bad < std::min(a.size(), b.size())) {
+        const std::size_t x = a[first_bad], y = b[first_bad];
+        o << " first difference: j " << block.j[x] << "/" << streamed.j[y] << " dx " << block.dx[x]
+          << "/" << streamed.dx[y] << " r " << block.r[x] << "/" << streamed.r[y] << " w "
+          << block.w[x] << "/" << streamed.w[y] << " gx " << block.gx[x] << "/" << streamed.gx[y]
+          << " dz " << block.dz[x] << "/" << streamed.dz[y];
       }
       ADD_FAILURE() << "particle " << i << ": neighbours() gives " << streamed.n
                     << " entries, candidates() + fill_block() " << block.n << o.str();

@@ -100,4 +100,14 @@ inline std::array<double, S> pair_sums(std::size_t n, F&& f) {
   return pair_reduce<S, 0>(n, static_cast<F&&>(f));
 }
 
+// sum_j m_j (v_i - v_j) . grad_i W_ij over a block: the continuity density rate (the
+// `continuity` scheme, and the drho/dt a dh/dt rule needs under summation density).
+inline double continuity_sum(const ParticleSet& ps, const NeighbourBlock& block) {
+  const double* m = ps.m.data();
+  const BlockView b(block);
+  return pair_sums<1>(b.n, [&](std::size_t k, double(&t)[1]) {
+    t[0] = m[b.j[k]] * (b.dvx[k] * b.gx[k] + b.dvy[k] * b.gy[k] + b.dvz[k] * b.gz[k]);
+  })[0];
+}
+
 }  // namespace armando
