@@ -183,7 +183,8 @@ void Simulation::evaluate(double t, double dt) {
   ++evaluations_;
   auto t0 = Clock::now();
   ps_.clear_ghosts();
-  for (auto& b : boundaries_) b->make_ghosts(ps_);
+  const GhostContext gc{t, table_.support()};
+  for (auto& b : boundaries_) b->make_ghosts(ps_, gc);
   ghost_sum_ += static_cast<double>(ps_.ghosts());
   phases_.boundaries += seconds_since(t0);
 
@@ -212,6 +213,7 @@ void Simulation::evaluate(double t, double dt) {
                      rho_new[i] = density_->summation(i, b, ctx);
                    });
     for (std::size_t i = 0; i < n_real; ++i) ps_.rho[i] = rho_new[i];
+    for (const auto& b : boundaries_) b->refresh_ghosts(ps_);
     phases_.density += seconds_since(t0);
   }
 

@@ -81,7 +81,7 @@ class FixedParticles final : public Boundary {
 
   // Runs before the neighbour search and the EOS of every evaluation: the state the pressure
   // term sees has no wall below its rest density.
-  void make_ghosts(ParticleSet& ps) override {
+  void make_ghosts(ParticleSet& ps, const GhostContext&) override {
     if (!clamp_ || !ps.has_field(kFloorField)) return;
     const double* floor = ps.field(kFloorField).data.data();
     const std::size_t n = ps.n_real;

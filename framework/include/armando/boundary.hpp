@@ -7,6 +7,13 @@
 
 namespace armando {
 
+// What a handler knows when it makes ghosts: the time of the state about to be evaluated
+// (moving walls) and the kernel support in units of h (how far from a wall to mirror).
+struct GhostContext {
+  double t = 0.0;        // [s]
+  double support = 2.0;  // kernel support kappa: W(r, h) = 0 for r >= kappa h
+};
+
 class Boundary {
  public:
   using Base = Boundary;
@@ -15,8 +22,12 @@ class Boundary {
 
   // Once after the particles are made (mark wall particles, read surfaces, ...).
   virtual void setup(ParticleSet& ps) { (void)ps; }
-  // Before each neighbour search: append ghost particles (ps.add_ghost) after the real ones.
-  virtual void make_ghosts(ParticleSet& ps) { (void)ps; }
+  // Before each neighbour search: append ghost particles (ps.add_ghost) after the real ones;
+  // move prescribed wall particles to their place at g.t.
+  virtual void make_ghosts(ParticleSet& ps, const GhostContext& g) { (void)ps, (void)g; }
+  // After a summation density has refreshed the real particles' rho: bring the ghosts' copies
+  // up to date (they were copied before the sum).
+  virtual void refresh_ghosts(ParticleSet& ps) const { (void)ps; }
   // After the terms: extra forces or constraints on the real particles' rates.
   virtual void apply(const StepContext& ctx, Rates& rates) const { (void)ctx, (void)rates; }
 };

@@ -1,0 +1,162 @@
+// Ghost (mirror) walls, the virtual particles of Libersky et al. (1993) and the 2008
+// report, on any WallShape.
+//
+// Before every neighbour search each real fluid particle i within `reach` kernel supports
+// (reach kappa h_i) of a wall gets a ghost: its reflection across the wall's tangent plane at
+// the closest point, carrying i's mass, density, energy, pressure and material, with the
+// velocity reflected relative to the wall's velocity V:
+//   slip: free   v_g = v_i - 2 ((v_i - V) . n) n    (normal component reversed)
+//   slip: no     v_g = 2 V - v_i                    (the whole relative velocity reversed)
+// so the pressure term sees a symmetric pressure across the wall (no flux through it) and
+// viscous terms see a wall at rest (or moving, a lid) with zero (free) or full (no) shear.
+// In a concave corner of a box the particle near k faces gets the image of every non-empty
+// subset of them, composed (k = 2: the two mirrors and the corner image, once each).
+//
+// Ghosts are rebuilt every evaluation (they follow the fluid) after the real particles; they
+// take part in the neighbour search and the pair sums, never in output or totals. A case
+// with a summation density refreshes their density after the sum (refresh_ghosts).
+// Under a body force g the ghost's pressure is made hydrostatic across the wall,
+// p_g = p_i + rho_i g . (x_g - x_i) (Adami, Hu & Adams 2012, eq. 27): mirrored with p_g =
+// p_i the wall would see a pressure kink and the layers next to it settle with alternating
+// errors of several per cent. The EOS makes the ghost's pressure from its density, so the
+// correction enters as rho_g = rho_i + (p_g - p_i)/c_i^2 (first order in the tiny
+// (p_g - p_i)/(rho c^2); c_i from the last evaluation, none before the first).
+// reach = 1 covers every pair a real particle has; a term with a prepass over all particles
+// (viscosity's strain rate) sees complete neighbourhoods at the ghosts with reach = 2.
+#include <algorithm>
+#include <cstddef>
+#include <vector>
+
+#include "armando/boundary.hpp"
+#include "wall_motion.hpp"
+#include "wall_shape.hpp"
+
+namespace armando {
+namespace {
+
+using walls::Vec;
+using walls::WallPoint;
+
+class GhostWall final : public Boundary {
+ public:
+  static std::vector<ParamSpec> parameters() {
+    auto specs = walls::WallShape::parameters();
+    specs.push_back(ParamSpec::choice("slip", {"free", "no"},
+                                      "free: tangential velocity kept (no shear); no: no-slip "
+                                      "relative to the wall's velocity")
+                        .def("free"));
+    specs.push_back(ParamSpec::real("reach", "",
+                                    "mirror particles within this many kernel supports of the "
+                                    "wall (2 gives ghosts complete neighbourhoods)")
+                        .def(1.0)
+                        .range(0.5, 3.0));
+    specs.push_back(ParamSpec::reals("gravity", "m/s^2",
+                                     "body acceleration of the case (the gravity term's g) for "
+                                     "the hydrostatic ghost pressure; [0, 0, 0]: none")
+                        .def(std::vector<double>{0.0, 0.0, 0.0}));
+    for (auto& s : walls::Motion::parameters()) specs.push_back(std::move(s));
+    return specs;
+  }
+
+  GhostWall(const Params& p, const ModelContext& ctx)
+      : shape_(p, ctx),
+        motion_(p, ctx.dim),
+        no_slip_(p.string("slip") == "no"),
+        reach_(p.real("reach")),
+        g_(walls::vec_param(p, "gravity", ctx.dim)) {}
+
+  void make_ghosts(ParticleSet& ps, const GhostContext& g) override {
+    const std::size_t n = ps.n_real;
+    const Vec disp = motion_.displacement(g.t), vw = motion_.velocity(g.t);
+    const bool corners = shape_.corner_images();
+    // Pass 1: how many images each particle gets (in parallel); pass 2 fills them in
+    // particle order, so the ghost layout does not depend on the thread count.
+    count_.assign(n + 1, 0);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (ps.kind[i] != Kind::fluid) continue;
+      WallPoint w[walls::WallShape::max_walls];
+      const int k = shape_.near(position(ps, i), reach_ * g.support * ps.h[i], disp, w);
+      count_[i + 1] = corners ? (1u << k) - 1u : static_cast<unsigned>(k);
+    }
+    for (std::size_t i = 0; i < n; ++i) count_[i + 1] += count_[i];
+    const std::size_t base = ps.size(), added = count_[n];
+    ps.resize(base + added);
+    source_.resize(added);
+    drho_.assign(added, 0.0);
+    base_ = base;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (count_[i + 1] == count_[i]) continue;
+      WallPoint w[walls::WallShape::max_walls];
+      const Vec xi = position(ps, i);
+      const int k = shape_.near(xi, reach_ * g.support * ps.h[i], disp, w);
+      std::size_t slot = base + count_[i];
+      const unsigned subsets = corners ? (1u << k) : 2u;
+      for (unsigned s = 1; s < subsets; ++s) {
+        // Without corner images the subsets are the single walls one by one.
+        for (int single = 0; single < (corners ? 1 : k); ++single) {
+          const unsigned mask = corners ? s : (1u << single);
+          Vec x = xi, v{ps.v[0][i], ps.v[1][i], ps.v[2][i]};
+          for (int q = 0; q < k; ++q)
+            if (mask & (1u << q)) reflect(w[q], w[q].moving ? vw : Vec{0, 0, 0}, x, v);
+          ps.copy_particle(slot, i);
+          ps.kind[slot] = Kind::ghost;
+          for (int a = 0; a < 3; ++a) {
+            ps.x[a][slot] = x[a];
+            ps.v[a][slot] = v[a];
+          }
+          source_[slot - base] = static_cast<Index>(i);
+          const double c = ps.c[i];
+          if (c > 0) {
+            double dp = 0;
+            for (int a = 0; a < 3; ++a) dp += g_[a] * (x[a] - xi[a]);
+            drho_[slot - base] = ps.rho[i] * dp / (c * c);
+            ps.rho[slot] += drho_[slot - base];
+          }
+          ++slot;
+        }
+      }
+    }
+  }
+
+  void refresh_ghosts(ParticleSet& ps) const override {
+    const std::size_t n = std::min(source_.size(), ps.size() - std::min(ps.size(), base_));
+    for (std::size_t k = 0; k < n; ++k) ps.rho[base_ + k] = ps.rho[source_[k]] + drho_[k];
+  }
+
+ private:
+  static Vec position(const ParticleSet& ps, std::size_t i) {
+    return Vec{ps.x[0][i], ps.x[1][i], ps.x[2][i]};
+  }
+
+  // Mirror x across the tangent plane of w and reflect v relative to the wall velocity vw.
+  void reflect(const WallPoint& w, const Vec& vw, Vec& x, Vec& v) const {
+    double d = 0, vn = 0;
+    for (int a = 0; a < 3; ++a) {
+      d += (x[a] - w.q[a]) * w.n[a];
+      vn += (v[a] - vw[a]) * w.n[a];
+    }
+    for (int a = 0; a < 3; ++a) {
+      x[a] -= 2.0 * d * w.n[a];
+      v[a] = no_slip_ ? 2.0 * vw[a] - v[a] : v[a] - 2.0 * vn * w.n[a];
+    }
+  }
+
+  walls::WallShape shape_;
+  walls::Motion motion_;
+  bool no_slip_;
+  double reach_;
+  Vec g_;
+  std::vector<unsigned> count_;
+  std::vector<Index> source_;  // the real particle each ghost of this wall mirrors
+  std::vector<double> drho_;   // its hydrostatic density offset
+  std::size_t base_ = 0;       // index of this wall's first ghost
+};
+
+}  // namespace
+}  // namespace armando
+
+ARMANDO_REGISTER(armando::GhostWall, "ghost",
+                 "mirror (ghost) particles across planes, boxes, cylinders or mesh surfaces, "
+                 "free-slip or no-slip, fixed or moving")
