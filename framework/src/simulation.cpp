@@ -123,6 +123,11 @@ Simulation::Simulation(const Case& c, Registry& reg, const RunOptions& opt) : ca
     first_step_ = false;
     if (st.scalars.count("first_step")) first_step_ = st.scalars.at("first_step") != 0.0;
     restored_rates_ = st.extra;
+    try {
+      integrator_->restore_state(st.scalars);
+    } catch (const InputError& e) {
+      throw InputError("checkpoint " + opt.restart.string() + ": " + e.what());
+    }
     if (st.scalars.count("next_dt")) {
       next_dt_ = st.scalars.at("next_dt");
       have_next_dt_ = true;
@@ -462,6 +467,7 @@ void Simulation::write_checkpoint(const fs::path& file) const {
   st.materials = case_.material_names();
   st.scalars["first_step"] = first_step_ ? 1.0 : 0.0;
   if (have_next_dt_) st.scalars["next_dt"] = next_dt_;
+  integrator_->save_state(st.scalars);
   for (int k = 0; k < 3; ++k) st.extra["rates.a" + std::to_string(k)] = rates_.a[k];
   ParticleSet copy = ps_;
   copy.clear_ghosts();

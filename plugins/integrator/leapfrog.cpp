@@ -1,11 +1,18 @@
 // Leap-frog of Liu & Liu (2003) and the 2008 report: velocity, energy (and density when it
-// comes from the continuity equation) live at half steps, positions at whole steps.
-//   first step:  q^{1/2} = q^0 + dt/2 f(0);                x^1 = x^0 + dt v^{1/2}
-//   later:       q^n ~ q^{n-1/2} + dt/2 f(n-1)  (state the rates are evaluated on)
-//                q^{n+1/2} = q^{n-1/2} + dt f(n);           x^{n+1} = x^n + dt v^{n+1/2}
+// comes from the continuity equation) live at half steps, positions at whole steps. With
+// steps dt_n = t_{n+1} - t_n that may change from step to step (the CFL rule, the last step
+// shortened to end_time), q^{n-1/2} sits at t_n - dt_{n-1}/2, so
+//   predict  q^n ~ q^{n-1/2} + dt_{n-1}/2 f(n-1)       (the state the rates are evaluated on)
+//   kick     q^{n+1/2} = q^{n-1/2} + (dt_{n-1} + dt_n)/2 f(n)
+//   drift    x^{n+1} = x^n + dt_n v^{n+1/2}
+// which is kick-drift-kick with the two half kicks of t_n merged: second order for any
+// step sequence. The first step of a run has dt_{-1} = 0 (q^{1/2} = q^0 + dt_0/2 f(0)). For a
+// fixed dt this is the textbook scheme, bit for bit. dt_{n-1} is the integrator's state: it
+// goes into checkpoints ("leapfrog.dt_prev").
 // XSPH moves particles with v + xsph without changing v.
 #include <cstddef>
 
+#include "armando/error.hpp"
 #include "armando/integrator.hpp"
 #include "state_copy.hpp"
 
@@ -21,7 +28,20 @@ class LeapFrog final : public Integrator {
     integrators::register_rate_fields(ps, "leapfrog.");
   }
 
+  void save_state(std::map<std::string, double>& scalars) const override {
+    scalars[dt_prev_key] = dt_prev_;
+  }
+  void restore_state(const std::map<std::string, double>& scalars) override {
+    const auto it = scalars.find(dt_prev_key);
+    if (it == scalars.end())
+      throw InputError(std::string("the checkpoint has no '") + dt_prev_key +
+                       "' (the leap-frog's previous step size): it was not written by a "
+                       "leap-frog run");
+    dt_prev_ = it->second;
+  }
+
   void step(Driver& d, double t, double dt, bool first) override {
+    if (first) dt_prev_ = 0.0;
     ParticleSet& ps = d.particles();
     const std::size_t n = ps.n_real;
     const bool rate_rho = d.density_from_rate();
@@ -29,6 +49,7 @@ class LeapFrog final : public Integrator {
     v_half_.resize(3 * n);
     e_half_.resize(n);
     rho_half_.resize(n);
+    const double predict = 0.5 * dt_prev_;
     if (!first) {
       const auto& a = ps.field("leapfrog.a").data;
       const auto& de = ps.field("leapfrog.dedt").data;
@@ -36,20 +57,20 @@ class LeapFrog final : public Integrator {
 #pragma omp parallel for schedule(static)
       for (std::size_t i = 0; i < n; ++i) {
         e_half_[i] = ps.e[i];
-        ps.e[i] += 0.5 * dt * de[i];
+        ps.e[i] += predict * de[i];
         if (rate_rho) {
           rho_half_[i] = ps.rho[i];
-          ps.rho[i] += 0.5 * dt * dr[i];
+          ps.rho[i] += predict * dr[i];
         }
         for (int k = 0; k < 3; ++k) {
           v_half_[3 * i + static_cast<std::size_t>(k)] = ps.v[k][i];
-          if (moves(ps.kind[i])) ps.v[k][i] += 0.5 * dt * a[3 * i + static_cast<std::size_t>(k)];
+          if (moves(ps.kind[i])) ps.v[k][i] += predict * a[3 * i + static_cast<std::size_t>(k)];
         }
       }
     }
     d.evaluate(t, dt);
     const Rates& r = d.rates();
-    const double f = first ? 0.5 * dt : dt;
+    const double f = 0.5 * (dt_prev_ + dt);
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
       const double e0 = first ? ps.e[i] : e_half_[i];
@@ -67,9 +88,12 @@ class LeapFrog final : public Integrator {
     }
     integrators::save_rates(ps, r, "leapfrog.");
     d.update_smoothing(dt);
+    dt_prev_ = dt;
   }
 
  private:
+  static constexpr const char* dt_prev_key = "leapfrog.dt_prev";
+  double dt_prev_ = 0.0;  // dt_{n-1}; 0 before the first step
   std::vector<double> v_half_, e_half_, rho_half_;
 };
 

@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "armando/plugin_loader.hpp"
@@ -62,7 +64,47 @@ double period_error(const std::string& name, int steps, int* evals = nullptr) {
   return std::abs(d.particles().x[0][0]);
 }
 
+// x'' = -x (w = 1) from x = 1 to t_end = 2 with the step dt(t) = dt0 (1 + 0.5 sin t), the last
+// step shortened to land on t_end, as the CFL rule and end_time give; returns |x - cos t_end|.
+double varying_step_error(const std::string& name, double dt0) {
+  armando::Registry& reg = armando::global_registry();
+  const auto& entry = reg.find("integrator", name);
+  const armando::Params p = armando::Params::from_yaml(YAML::Node(), entry.params, "", name);
+  armando::ModelContext ctx;
+  ctx.dim = 1;
+  auto integ = reg.create<armando::Integrator>(name, p, ctx);
+  HarmonicDriver d(1.0);
+  integ->register_fields(d.particles());
+  const double t_end = 2.0;
+  double t = 0.0;
+  for (bool first = true; t_end - t > 1e-12; first = false) {
+    const double dt = std::min(dt0 * (1.0 + 0.5 * std::sin(t)), t_end - t);
+    integ->step(d, t, dt, first);
+    t += dt;
+  }
+  return std::abs(d.particles().x[0][0] - std::cos(t_end));
+}
+
 }  // namespace
+
+// A step that changes from step to step must not cost an order: the error still falls
+// fourfold when dt0 halves (a leap-frog that kicks with dt_n instead of (dt_{n-1} + dt_n)/2,
+// or predicts with dt_n, falls only twofold).
+class VaryingStep : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(VaryingStep, SecondOrder) {
+  double prev = varying_step_error(GetParam(), 0.04);
+  EXPECT_LT(prev, 1e-3) << GetParam();
+  for (double dt0 : {0.02, 0.01, 0.005}) {
+    const double err = varying_step_error(GetParam(), dt0);
+    std::printf("%s: dt0 %.4g error %.4g ratio %.3f\n", GetParam(), dt0, err, prev / err);
+    EXPECT_GE(prev / err, 3.8) << GetParam() << " dt0 " << dt0;
+    prev = err;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Integrators, VaryingStep,
+                         ::testing::Values("leapfrog", "predictor_corrector"));
 
 class SecondOrder : public ::testing::TestWithParam<const char*> {};
 

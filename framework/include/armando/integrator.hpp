@@ -1,6 +1,9 @@
 // Time integrators. The simulation is their Driver: it evaluates rates for the current state.
 #pragma once
 
+#include <map>
+#include <string>
+
 #include "armando/particles.hpp"
 #include "armando/registry.hpp"
 #include "armando/step_context.hpp"
@@ -30,7 +33,15 @@ class Integrator {
   // Extra particle fields that hold the integrator's own state between steps (they are
   // checkpointed, which is what makes a restart continue bit for bit).
   virtual void register_fields(ParticleSet& ps) { (void)ps; }
+  // Scalars the integrator keeps between steps (the previous step size, ...): written into
+  // checkpoints under these names and handed back on restart, so that a restart continues
+  // bit for bit. Names should carry the model's prefix ("leapfrog.").
+  virtual void save_state(std::map<std::string, double>& scalars) const { (void)scalars; }
+  // On restart, before the first step; the map holds every scalar of the checkpoint. An
+  // integrator whose state is missing throws InputError naming it.
+  virtual void restore_state(const std::map<std::string, double>& scalars) { (void)scalars; }
   // Advance from t to t + dt. `first` is true on the first step of a run (not of a restart).
+  // dt may change from step to step (the CFL rule, the last step shortened to end_time).
   virtual void step(Driver& d, double t, double dt, bool first) = 0;
 };
 
