@@ -5,9 +5,13 @@
 //   H_i     = 2 sum_j m_j q_ij (e_i - e_j) x_ij . grad_i W_ij / (rho_ij (r_ij^2 + eta2 h_ij^2))
 // with q_ij, rho_ij, h_ij arithmetic means. x_ij . grad_i W_ij < 0, so heat flows from hot to
 // cold; the pair sum is antisymmetric, so sum_i m_i H_i = 0 (energy is only redistributed).
-// For uniform q and rho this is Brookshaw's Laplacian: H ~ q lap(e). As in Liu & Liu the
-// term acts on every pair (the 2008 report's "approaching pairs only" is not applied);
-// the g2 part only grows where the flow is compressed (div < 0).
+// For uniform q and rho this is Brookshaw's Laplacian: H ~ q lap(e). By default (`pairs:
+// approaching`) only approaching pairs, (v_i - v_j) . (x_i - x_j) < 0, exchange heat, as the
+// 2008 report and Noh's (1978) form have it: heat conduction is there to spread the heat that
+// artificial viscosity puts into a compression, and acts where it acts. The condition is
+// symmetric in i and j, so energy is still only redistributed. `pairs: all` is the Liu & Liu
+// code (every pair, so also a material at rest conducts at the rate g1 h c). The g2 part only
+// grows where the flow is compressed (div < 0).
 #include <cmath>
 #include <vector>
 
@@ -31,10 +35,17 @@ class ArtificialHeat final : public Term {
                             "eta^2: keeps the pair factor finite as r_ij -> 0, in "
                             "units of h_ij^2")
                 .def(0.01)
-                .positive()};
+                .positive(),
+            ParamSpec::choice("pairs", {"approaching", "all"},
+                              "which pairs conduct: approaching ones ((v_i-v_j).(x_i-x_j) < 0, "
+                              "the 2008 report and Noh) or all (the Liu & Liu code)")
+                .def("approaching")};
   }
   ArtificialHeat(const Params& p, const ModelContext&)
-      : g1_(p.real("g1")), g2_(p.real("g2")), eta2_(p.real("eta2")) {}
+      : g1_(p.real("g1")),
+        g2_(p.real("g2")),
+        eta2_(p.real("eta2")),
+        approaching_only_(p.string("pairs") == "approaching") {}
 
   void begin(const StepContext& ctx) override { q_.assign(ctx.ps.size(), 0.0); }
 
@@ -65,6 +76,8 @@ class ArtificialHeat final : public Term {
     const double* q = q_.data();
     double sum = 0.0;
     for (std::size_t k = 0; k < b.n; ++k) {
+      const double vr = b.dvx[k] * b.dx[k] + b.dvy[k] * b.dy[k] + b.dvz[k] * b.dz[k];
+      if (approaching_only_ && !(vr < 0.0)) continue;
       const Index j = b.j[k];
       const double hij = 0.5 * (h[i] + h[j]);
       const double xg = b.dx[k] * b.gx[k] + b.dy[k] * b.gy[k] + b.dz[k] * b.gz[k];
@@ -76,6 +89,7 @@ class ArtificialHeat final : public Term {
 
  private:
   double g1_, g2_, eta2_;
+  bool approaching_only_;
   std::vector<double> q_;  // q_i of every particle (ghosts included), from the prepass
 };
 

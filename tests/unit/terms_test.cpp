@@ -292,9 +292,10 @@ TEST(ArtificialViscosity, ZeroForSeparatingPairs) {
   }
 }
 
-// Artificial heat on a lattice at rest with e = x^2: H = q lap(e) = 2 q, q = g1 h c (the
-// Brookshaw Laplacian; on the lattice 2 q s1, to 1e-5 with eta2 = 1e-6). Under uniform
-// compression v = -s x the coefficient grows by g2 h^2 (|div v| - div v) = 2 g2 h^2 s dim s1.
+// Artificial heat on a lattice with e = x^2: H = q lap(e) = 2 q, q = g1 h c (the Brookshaw
+// Laplacian; on the lattice 2 q s1, to 1e-5 with eta2 = 1e-6). At rest only `pairs: all`
+// conducts. Under uniform compression v = -s x every pair approaches, and the coefficient
+// grows by g2 h^2 (|div v| - div v) = 2 g2 h^2 s dim s1, with either choice of pairs.
 TEST(ArtificialHeat, DiffusesEnergyWithTheStatedCoefficient) {
   for (int dim : {1, 2, 3}) {
     LatticeSystem L(dim, dim == 3 ? 13 : dim == 2 ? 25 : 49);
@@ -303,16 +304,42 @@ TEST(ArtificialHeat, DiffusesEnergyWithTheStatedCoefficient) {
       L.ps.c[i] = c;
       L.ps.e[i] = L.ps.x[0][i] * L.ps.x[0][i];
     }
-    auto heat = term("artificial_heat", dim, "{g1: 0.3, g2: 0.7, eta2: 1e-6}");
+    auto all = term("artificial_heat", dim, "{g1: 0.3, g2: 0.7, eta2: 1e-6, pairs: all}");
+    auto approaching = term("artificial_heat", dim, "{g1: 0.3, g2: 0.7, eta2: 1e-6}");
     SCOPED_TRACE(std::to_string(dim) + "D");
-    Rates r = L.run({heat});
+    Rates r = L.run({all});
     const double q_rest = g1 * h * c, f = s1(dim);
     EXPECT_NEAR(r.dedt[L.centre], 2.0 * q_rest * f, 1e-5 * 2.0 * q_rest);
+    r = L.run({approaching});
+    EXPECT_EQ(r.dedt[L.centre], 0.0);
     for (std::size_t i = 0; i < L.ps.n_real; ++i)
       for (int d = 0; d < dim; ++d) L.ps.v[d][i] = -s * L.ps.x[d][i];
-    r = L.run({heat});
     const double q_comp = q_rest + g2 * h * h * 2.0 * s * dim * f;
-    EXPECT_NEAR(r.dedt[L.centre], 2.0 * q_comp * f, 1e-5 * 2.0 * q_comp);
+    for (const auto& heat : {all, approaching}) {
+      r = L.run({heat});
+      EXPECT_NEAR(r.dedt[L.centre], 2.0 * q_comp * f, 1e-5 * 2.0 * q_comp);
+    }
+  }
+}
+
+// The default acts on approaching pairs only (the 2008 report, Noh 1978): a uniformly
+// expanding material (v = s x, every pair separating) with a temperature gradient exchanges
+// no heat; with `pairs: all` it conducts at the rest rate g1 h c (div v > 0 adds nothing).
+TEST(ArtificialHeat, SeparatingPairsExchangeNoHeatByDefault) {
+  for (int dim : {1, 2, 3}) {
+    LatticeSystem L(dim, dim == 3 ? 13 : dim == 2 ? 25 : 49);
+    const double c = 100.0, s = 50.0, h = L.ps.h[0];
+    for (std::size_t i = 0; i < L.ps.n_real; ++i) {
+      L.ps.c[i] = c;
+      L.ps.e[i] = L.ps.x[0][i] * L.ps.x[0][i];
+      for (int d = 0; d < dim; ++d) L.ps.v[d][i] = s * L.ps.x[d][i];
+    }
+    SCOPED_TRACE(std::to_string(dim) + "D");
+    const Rates r = L.run({term("artificial_heat", dim, "{g1: 0.3, eta2: 1e-6}")});
+    for (std::size_t i = 0; i < L.ps.n_real; ++i) ASSERT_EQ(r.dedt[i], 0.0) << i;
+    const Rates all = L.run({term("artificial_heat", dim, "{g1: 0.3, eta2: 1e-6, pairs: all}")});
+    const double q = 0.3 * h * c;
+    EXPECT_NEAR(all.dedt[L.centre], 2.0 * q * s1(dim), 1e-5 * 2.0 * q);
   }
 }
 
