@@ -1,7 +1,10 @@
-// Ideal gas: p = (gamma - 1) rho e - pressure_shift.
+// Ideal gas: p = (gamma - 1) rho e + pressure_shift.
 //
+// The shift is added, as in the original ARMANDO code and Autodyn's ideal gas, so that the
+// pressure-shift value of a legacy MAT line (materials 1-10, third parameter) means the same
+// here.
 // Sound speed from the thermodynamic derivative of this p, shift included:
-//   c^2 = (gamma-1) e + p (gamma-1)/rho = gamma (gamma-1) e - (gamma-1) shift / rho.
+//   c^2 = (gamma-1) e + p (gamma-1)/rho = gamma (gamma-1) e + (gamma-1) shift / rho.
 // The shift enters because the energy equation does work with this same p (de = p/rho^2 drho
 // along the model's isentrope); with no shift it is the physical gamma (gamma-1) e (not the
 // (gamma-1) e of the book code). c^2 < 0 (e < 0 or a large shift) gives c = 0.
@@ -22,7 +25,10 @@ class IdealGasEos final : public eos_support::PointwiseEos<IdealGasEos> {
             ParamSpec::real("rho0", "kg/m^3", "reference density (used for particle setup)")
                 .def(1.0)
                 .positive(),
-            ParamSpec::real("pressure_shift", "Pa", "subtracted from (gamma-1) rho e").def(0.0),
+            ParamSpec::real("pressure_shift", "Pa",
+                            "added: p = (gamma-1) rho e + pressure_shift (the original code's "
+                            "and Autodyn's sign)")
+                .def(0.0),
             eos_support::min_pressure_spec(), eos_support::viscosity_spec()};
   }
 
@@ -30,7 +36,7 @@ class IdealGasEos final : public eos_support::PointwiseEos<IdealGasEos> {
       : PointwiseEos(p), gm1_(p.real("gamma") - 1.0), shift_(p.real("pressure_shift")) {}
 
   bool raw_state(double rho, double e, double& p, double& c2) const {
-    p = gm1_ * rho * e - shift_;
+    p = gm1_ * rho * e + shift_;
     c2 = eos_support::sound_speed_squared(gm1_ * e, gm1_ * rho, p, rho);
     return true;
   }
@@ -45,4 +51,4 @@ class IdealGasEos final : public eos_support::PointwiseEos<IdealGasEos> {
 }  // namespace armando
 
 ARMANDO_REGISTER(armando::IdealGasEos, "ideal_gas",
-                 "ideal gas p = (gamma-1) rho e - pressure_shift")
+                 "ideal gas p = (gamma-1) rho e + pressure_shift")

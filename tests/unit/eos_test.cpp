@@ -78,10 +78,17 @@ TEST(IdealGasEos, PressureAndPhysicalSoundSpeed) {
   EXPECT_EQ(eos->viscosity(), 0.0);
 }
 
-TEST(IdealGasEos, PressureShiftAndItsSoundSpeed) {
+// The shift is added, as in the original code and Autodyn (legacy MAT lines carry it so):
+// p = (gamma-1) rho e + shift, c^2 = gamma (gamma-1) e + (gamma-1) shift / rho.
+TEST(IdealGasEos, PressureShiftIsAddedAndItsSoundSpeed) {
   const auto eos = make_eos("ideal_gas", "{gamma: 1.67, pressure_shift: 1.0e5, rho0: 1.6}");
   const double rho = 1.6, e = 3.0e5;
-  EXPECT_NEAR(pressure(*eos, rho, e), 0.67 * rho * e - 1.0e5, 1e-8);
+  // 0.67 * 1.6 * 3e5 + 1e5 = 3.216e5 + 1e5
+  EXPECT_NEAR(pressure(*eos, rho, e), 4.216e5, 1e-8);
+  EXPECT_NEAR(sound_speed(*eos, rho, e), std::sqrt(1.67 * 0.67 * 3.0e5 + 0.67 * 1.0e5 / 1.6),
+              1e-10);
+  // At e = 0 the pressure is the shift itself.
+  EXPECT_NEAR(pressure(*eos, rho, 0.0), 1.0e5, 1e-10);
   expect_sound_speed_matches_derivative(*eos, rho, e, "shifted ideal gas");
   EXPECT_DOUBLE_EQ(eos->reference_density(), 1.6);
 }
