@@ -93,9 +93,15 @@ const std::vector<ParamSpec>& region_parameters() {
 const std::vector<ParamSpec>& material_parameters() {
   static const std::vector<ParamSpec> s = {
       ParamSpec::real("specific_heat", "J/(kg K)",
-                      "specific heat; gives temperature = e/specific_heat (0: unknown)")
+                      "specific heat c_v; gives the temperature t0 + (e - e_ref(rho))/c_v, "
+                      "e_ref the reference energy its eos states (0: no temperature)")
           .def(0.0)
           .at_least(0.0),
+      ParamSpec::real("t0", "K",
+                      "reference temperature: that of the eos's reference state (rho0, e = 0 "
+                      "for the condensed-matter eos; ideal_gas: T = e/c_v, t0 unused)")
+          .def(293.15)
+          .positive(),
   };
   return s;
 }

@@ -15,6 +15,7 @@
 #include "armando/io/checkpoint.hpp"
 #include "armando/pair_sum.hpp"
 #include "armando/setup.hpp"
+#include "armando/temperature.hpp"
 
 namespace armando {
 
@@ -141,11 +142,7 @@ Simulation::Simulation(const Case& c, Registry& reg, const RunOptions& opt) : ca
   }
   ps_.add_field("heating_power", 1, "W/m^3", false, false);
   integrator_->register_fields(ps_);
-  if (c.materials.size() && ps_.has_field("temperature") == false) {
-    bool any_cv = false;
-    for (const auto& m : c.materials) any_cv = any_cv || m.props.real("specific_heat") > 0;
-    if (any_cv) ps_.add_field("temperature", 1, "K", false, true);
-  }
+  if (has_temperature(c.materials)) add_temperature_fields(ps_);
   for (std::size_t i = 0; i < ps_.n_real; ++i)
     if (ps_.material[i] < 0 || static_cast<std::size_t>(ps_.material[i]) >= eos_.size())
       throw InputError("particle " + std::to_string(ps_.id[i]) + " has material index " +
@@ -476,14 +473,7 @@ void Simulation::write_checkpoint(const fs::path& file) const {
 
 void Simulation::write_outputs(bool final_frame) {
   auto t0 = Clock::now();
-  if (ps_.has_field("temperature")) {
-    auto& T = ps_.field("temperature").data;
-    for (std::size_t i = 0; i < ps_.n_real; ++i) {
-      const double cv =
-          case_.materials[static_cast<std::size_t>(ps_.material[i])].props.real("specific_heat");
-      T[i] = cv > 0 ? ps_.e[i] / cv : 0.0;
-    }
-  }
+  if (has_temperature(case_.materials)) fill_temperature(ps_, case_.materials, eos_raw_);
   for (auto& w : writers_)
     if (step_ % w.every == 0 || final_frame) w.writer->write(Frame{ps_, step_, time_});
   phases_.output += seconds_since(t0);

@@ -8,6 +8,7 @@
 // The shift enters because the energy equation does work with this same p (de = p/rho^2 drho
 // along the model's isentrope); with no shift it is the physical gamma (gamma-1) e (not the
 // (gamma-1) e of the book code). c^2 < 0 (e < 0 or a large shift) gives c = 0.
+// Temperature: T = e/c_v (e is the absolute thermal energy; the material's t0 is not used).
 #include "pointwise_eos.hpp"
 
 namespace armando {
@@ -42,6 +43,13 @@ class IdealGasEos final : public eos_support::PointwiseEos<IdealGasEos> {
   }
   [[noreturn]] void reject(double, double) const { throw RunError("ideal_gas: invalid state"); }
 
+  // e is the absolute thermal energy c_v T: the reference state is e = c_v t0 at every
+  // density, so T = e/c_v (adiabatic compression of a gas heats it, and shows).
+  void reference_energy(std::span<const Index> idx, const double*, double cv_t0,
+                        double* e_ref) const override {
+    for (const Index i : idx) e_ref[i] = cv_t0;
+  }
+
  private:
   double gm1_;    // gamma - 1
   double shift_;  // [Pa]
@@ -51,4 +59,4 @@ class IdealGasEos final : public eos_support::PointwiseEos<IdealGasEos> {
 }  // namespace armando
 
 ARMANDO_REGISTER(armando::IdealGasEos, "ideal_gas",
-                 "ideal gas p = (gamma-1) rho e + pressure_shift")
+                 "ideal gas p = (gamma-1) rho e + pressure_shift; temperature e/c_v")

@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <span>
 #include <string>
 #include <vector>
@@ -47,6 +48,8 @@ inline double sound_speed_squared(double dp_drho, double dp_de, double p, double
 template <class Model>
 class PointwiseEos : public Eos {
  public:
+  static constexpr int isentrope_steps = 8;
+
   PointwiseEos(const Params& p, const std::string& rho0_name = "rho0")
       : rho0_(p.real(rho0_name)),
         min_pressure_(p.real("min_pressure")),
@@ -76,6 +79,45 @@ class PointwiseEos : public Eos {
       double pr = 0.0, c2 = 0.0;
       if (!m.raw_state(rho[i], e[i], pr, c2)) m.reject(rho[i], e[i]);
     }
+  }
+
+  // The reference state of a condensed material: the isentrope through (rho0, e = 0),
+  // de/drho = p(rho, e)/rho^2 with the model's own (unclamped) pressure, integrated by RK4
+  // in isentrope_steps steps from rho0 (|de| error ~ 1e-10 of e_ref for |mu| < 0.5).
+  // Cheap enough for output time (4 * isentrope_steps pressure evaluations per particle).
+  void reference_energy(std::span<const Index> idx, const double* rho, double,
+                        double* e_ref) const override {
+    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(idx.size());
+#pragma omp parallel for schedule(static) if (n > 4096)
+    for (std::ptrdiff_t k = 0; k < n; ++k) {
+      const Index i = idx[static_cast<std::size_t>(k)];
+      e_ref[i] = isentrope_energy(rho[i]);
+    }
+  }
+
+  // Energy on the isentrope through (rho0, 0) at density rho; NaN where the model has no
+  // state on the way (beyond the shock EOS's Hugoniot limit, rho <= 0).
+  double isentrope_energy(double rho) const {
+    if (!(rho > 0.0)) return std::numeric_limits<double>::quiet_NaN();
+    const Model& m = static_cast<const Model&>(*this);
+    const int steps = isentrope_steps;
+    const double d = (rho - rho0_) / steps;
+    bool ok = true;
+    auto slope = [&](double r, double e) {
+      double p = 0.0, c2 = 0.0;
+      ok = m.raw_state(r, e, p, c2) && ok;
+      return p / (r * r);
+    };
+    double e = 0.0, r = rho0_;
+    for (int s = 0; s < steps; ++s) {
+      const double k1 = slope(r, e);
+      const double k2 = slope(r + 0.5 * d, e + 0.5 * d * k1);
+      const double k3 = slope(r + 0.5 * d, e + 0.5 * d * k2);
+      const double k4 = slope(r + d, e + d * k3);
+      e += d / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+      r = rho0_ + (s + 1) * d;
+    }
+    return ok ? e : std::numeric_limits<double>::quiet_NaN();
   }
 
   double reference_density() const final { return rho0_; }

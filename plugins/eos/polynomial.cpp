@@ -6,6 +6,8 @@
 // than "none" keeps `check --print` output re-readable); t2 defaults to 0. With only a1 = rho0 c0^2
 // this is the linear weakly-compressible EOS of the dam break. p is continuous at mu = 0 for any
 // coefficients; its slope is continuous when t1 = a1 and b1 e = 0.
+// Temperature: T = t0 + (e - e_s(rho))/c_v with e_s the isentrope through (rho0, e = 0)
+// (PointwiseEos::reference_energy), so reversible compression is not counted as heating.
 #include <cmath>
 
 #include "pointwise_eos.hpp"
@@ -65,4 +67,5 @@ class PolynomialEos final : public eos_support::PointwiseEos<PolynomialEos> {
 }  // namespace armando
 
 ARMANDO_REGISTER(armando::PolynomialEos, "polynomial",
-                 "Mie-Grueneisen polynomial EOS (separate compression and tension branches)")
+                 "Mie-Grueneisen polynomial EOS (separate compression and tension branches); "
+                 "temperature above the isentrope through (rho0, e = 0)")

@@ -15,6 +15,8 @@
 // gamma0 rho0 e there). Across e = es at mu < 0 the published model itself jumps; the jump
 // vanishes linearly as mu -> 0 (it is about mu (a1 - t1 + rho0 es (3 gamma0 - h0)/2)).
 // The original code tested e < es twice, so its hot branch never ran; here it does.
+// Temperature: T = t0 + (e - e_s(rho))/c_v with e_s the isentrope through (rho0, e = 0)
+// (PointwiseEos::reference_energy), so reversible compression is not counted as heating.
 #include <cmath>
 
 #include "pointwise_eos.hpp"
@@ -100,4 +102,5 @@ class PuffEos final : public eos_support::PointwiseEos<PuffEos> {
 }  // namespace armando
 
 ARMANDO_REGISTER(armando::PuffEos, "puff",
-                 "PUFF EOS: compression, cold expansion and hot (sublimating) expansion")
+                 "PUFF EOS: compression, cold expansion and hot (sublimating) expansion; "
+                 "temperature above the isentrope through (rho0, e = 0)")

@@ -5,6 +5,8 @@
 //   p   = p_H + gamma0 rho0 (e - e_H)
 //       = rho0 c0^2 [mu + (1 - gamma0/2) mu^2] / D^2 + gamma0 rho0 e,   D = 1 - (s-1) mu.
 // The same expression serves tension (mu < 0), as in the original code.
+// Temperature: T = t0 + (e - e_s(rho))/c_v with e_s the isentrope through (rho0, e = 0)
+// (PointwiseEos::reference_energy), so reversible compression is not counted as heating.
 //
 // For s > 1 the Hugoniot pressure diverges at D = 0, i.e. rho = rho0 s/(s-1) (1.955 rho0 for
 // mercury): no shock reaches that density. A particle at or beyond it is a RunError naming the
@@ -71,4 +73,5 @@ class ShockEos final : public eos_support::PointwiseEos<ShockEos> {
 }  // namespace armando
 
 ARMANDO_REGISTER(armando::ShockEos, "shock",
-                 "Mie-Grueneisen EOS with the shock Hugoniot as reference curve")
+                 "Mie-Grueneisen EOS with the shock Hugoniot as reference curve; temperature above "
+                 "the isentrope through (rho0, e = 0)")

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -379,6 +380,54 @@ TEST(Eos, NonPositiveDensityIsARunError) {
     EXPECT_THROW(pressure(*eos, 0.0, 1.0), armando::RunError) << name;
     EXPECT_THROW(pressure(*eos, std::nan(""), 1.0), armando::RunError) << name;
   }
+}
+
+// The temperature's reference energy (T = t0 + (e - e_ref(rho))/c_v). Condensed matter: the
+// isentrope through (rho0, e = 0), so de_ref/drho = p(rho, e_ref)/rho^2 (reversible work is
+// no heat); ideal gas: c_v t0 (T = e/c_v).
+double reference_energy(const Eos& eos, double rho, double cv_t0 = 0.0) {
+  const armando::Index i = 0;
+  double e_ref = -1.0;
+  eos.reference_energy(std::span<const armando::Index>(&i, 1), &rho, cv_t0, &e_ref);
+  return e_ref;
+}
+
+TEST(Eos, ReferenceEnergyIsTheIsentropeThroughRho0) {
+  for (auto [name, yaml] : std::vector<std::pair<std::string, std::string>>{
+           {"polynomial", water_poly}, {"shock", mercury}, {"puff", graphite}}) {
+    const auto eos = make_eos(name, yaml);
+    const double rho0 = eos->reference_density();
+    EXPECT_EQ(reference_energy(*eos, rho0), 0.0) << name;
+    for (double eta : {0.9, 0.98, 1.01, 1.1, 1.3}) {
+      const double rho = eta * rho0, d = 1e-5 * rho;
+      const double e = reference_energy(*eos, rho);
+      const double slope =
+          (reference_energy(*eos, rho + d) - reference_energy(*eos, rho - d)) / (2.0 * d);
+      double p = 0.0, c = 0.0;
+      eos->state(rho, e, p, c);
+      // Above the tensile clamp p is the model's own pressure; the isentrope uses that one.
+      if (p > eos->min_pressure()) {
+        EXPECT_NEAR(slope, p / (rho * rho), 1e-6 * std::abs(p) / (rho * rho)) << name << " " << eta;
+      }
+      EXPECT_GT(e, 0.0) << name << " " << eta;  // work done on the material either way
+    }
+  }
+}
+
+// For the shock EOS the isentrope and the Hugoniot e_H = c0^2 mu^2 / (2 D^2) touch to second
+// order at rho0 (they differ by O(mu^3)): 1 % compression gives 111.0 J/kg, 0.8 K in mercury.
+TEST(ShockEos, ReferenceEnergyNearTheHugoniot) {
+  const auto eos = make_eos("shock", mercury);
+  for (double mu : {-0.01, 0.01, 0.03}) {
+    const double d = 1.0 - 1.047 * mu, eh = 0.5 * 1490.0 * 1490.0 * mu * mu / (d * d);
+    EXPECT_NEAR(reference_energy(*eos, 13540.0 * (1.0 + mu)), eh, 2.0 * std::abs(mu) * eh) << mu;
+  }
+}
+
+TEST(IdealGasEos, ReferenceEnergyIsCvT0) {
+  const auto eos = make_eos("ideal_gas", "{gamma: 1.4}");
+  for (double rho : {0.1, 1.0, 10.0})
+    EXPECT_EQ(reference_energy(*eos, rho, 717.0 * 293.15), 717.0 * 293.15);
 }
 
 TEST(Eos, AllFourAreRegistered) {
