@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "armando/case.hpp"
+#include "armando/heating_supply.hpp"
 #include "armando/plugin_loader.hpp"
 #include "cli.hpp"
 #include "commands.hpp"
@@ -38,6 +39,7 @@ int cmd_check(int argc, char** argv) {
     }
     if (file.empty()) throw InputError("check: no case file given (armando check CASE.yaml)");
     const Case c = load_case(file, sets, global_registry());
+    check_heating_supply(c, global_registry());
     if (print)
       std::fputs(c.resolved_yaml().c_str(), stdout);
     else

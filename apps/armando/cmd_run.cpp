@@ -108,6 +108,11 @@ int cmd_run(int argc, char** argv) {
         "integration {:.3f}, boundaries {:.3f}, sources {:.3f}, output {:.3f}",
         s.phases.neighbours, s.phases.density, s.phases.eos, s.phases.forces, s.phases.integration,
         s.phases.boundaries, s.phases.sources, s.phases.output);
+    if (s.heating_sources)
+      spdlog::info("energy deposited by sources: {:.6g} J{}", s.source_energy,
+                   c.dim == 3   ? ""
+                   : c.dim == 2 ? " per m of depth"
+                                : " per m^2 of section");
     if (!summary.empty()) write_file_atomic(summary, s.to_json());
     std::printf("output written to %s\n", sim.output_dir().string().c_str());
     return exit_ok;

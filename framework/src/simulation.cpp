@@ -11,11 +11,13 @@
 #include <limits>
 #include <sstream>
 
+#include "armando/heating_supply.hpp"
 #include "armando/io/atomic_file.hpp"
 #include "armando/io/checkpoint.hpp"
 #include "armando/pair_sum.hpp"
 #include "armando/setup.hpp"
 #include "armando/temperature.hpp"
+#include "build_model.hpp"
 
 namespace armando {
 
@@ -30,25 +32,9 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-ModelContext context_for(const Case& c, const ModelChoice& m, const Registry& reg) {
-  ModelContext ctx;
-  ctx.dim = c.dim;
-  ctx.case_dir = c.dir;
-  ctx.owner = m.path;
-  ctx.registry = &reg;
-  ctx.materials = c.material_names();
-  return ctx;
-}
-
 template <class Base>
 std::shared_ptr<Base> build(const Case& c, const ModelChoice& m, Registry& reg) {
-  try {
-    return reg.create<Base>(m.type, m.params, context_for(c, m, reg));
-  } catch (const InputError&) {
-    throw;
-  } catch (const std::exception& e) {
-    throw InputError(m.where, Base::category + std::string(" '") + m.type + "': " + e.what());
-  }
+  return build_model<Base>(c, m, reg);
 }
 
 // Per-thread scratch for the pair passes (a cache line of its own: `pairs` is written per
@@ -96,6 +82,8 @@ Simulation::Simulation(const Case& c, Registry& reg, const RunOptions& opt) : ca
   for (const auto& t : c.terms) terms_.push_back(build<Term>(c, t, reg));
   for (const auto& b : c.boundaries) boundaries_.push_back(build<Boundary>(c, b, reg));
   for (const auto& s : c.sources) sources_.push_back(build<Source>(c, s, reg));
+  check_heating_supply(c, terms_, sources_);
+  for (const auto& s : sources_) heating_sources_ += s->adds_heating_power() ? 1 : 0;
   for (const auto& t : terms_) uses_prepass_ = uses_prepass_ || t->needs_prepass();
   if (terms_.empty()) spdlog::warn("the case lists no terms: particles feel no force");
 
@@ -129,6 +117,7 @@ Simulation::Simulation(const Case& c, Registry& reg, const RunOptions& opt) : ca
     } catch (const InputError& e) {
       throw InputError("checkpoint " + opt.restart.string() + ": " + e.what());
     }
+    if (st.scalars.count("sources.energy")) source_energy_ = st.scalars.at("sources.energy");
     if (st.scalars.count("next_dt")) {
       next_dt_ = st.scalars.at("next_dt");
       have_next_dt_ = true;
@@ -430,6 +419,8 @@ void Simulation::advance() {
                        (phases_.forces - before.forces) + (phases_.boundaries - before.boundaries) +
                        (phases_.sources - before.sources);
   phases_.integration += std::max(0.0, total - inner);
+  // The power of the step's (last) rate evaluation, as the heating term fed it in.
+  if (heating_sources_) source_energy_ += dt_ * heating_power_total(ps_);
   first_step_ = false;
   ++step_;
   time_ += dt_;
@@ -465,6 +456,7 @@ void Simulation::write_checkpoint(const fs::path& file) const {
   st.scalars["first_step"] = first_step_ ? 1.0 : 0.0;
   if (have_next_dt_) st.scalars["next_dt"] = next_dt_;
   integrator_->save_state(st.scalars);
+  st.scalars["sources.energy"] = source_energy_;
   for (int k = 0; k < 3; ++k) st.extra["rates.a" + std::to_string(k)] = rates_.a[k];
   ParticleSet copy = ps_;
   copy.clear_ghosts();
@@ -566,6 +558,8 @@ RunSummary Simulation::run() {
   getrusage(RUSAGE_SELF, &ru);
   s.peak_rss_bytes = ru.ru_maxrss * 1024L;
   s.final_time = time_;
+  s.source_energy = source_energy_;
+  s.heating_sources = heating_sources_;
   s.phases = phases_;
   if (g_stop)
     throw RunError("stopped by signal at step " + std::to_string(step_) +
@@ -586,6 +580,7 @@ std::string RunSummary::to_json() const {
     << "  \"pairs_per_s\": " << pairs_per_s << ",\n"
     << "  \"peak_rss_bytes\": " << peak_rss_bytes << ",\n"
     << "  \"final_time\": " << final_time << ",\n"
+    << "  \"source_energy_J\": " << source_energy << ",\n"
     << "  \"phases\": {\"neighbours\": " << phases.neighbours << ", \"density\": " << phases.density
     << ", \"eos\": " << phases.eos << ", \"forces\": " << phases.forces
     << ", \"integration\": " << phases.integration << ", \"boundaries\": " << phases.boundaries

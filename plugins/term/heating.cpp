@@ -1,7 +1,8 @@
 // External heating: de_i/dt += q_i / rho_i for every real particle, where q_i [W/m^3] is the
 // extra particle field "heating_power" that the simulation registers and the sources
-// (FLUKA deposition, ...) fill each step. Without that field the term adds nothing and says
-// so once in the log, so a case can keep the term while its sources are switched off.
+// (FLUKA deposition, ...) fill each step. A case with this term and no source that adds
+// power is refused before the run (uses_heating_power()); without the field (a driver other
+// than the simulation) the term adds nothing and says so once in the log.
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
@@ -22,6 +23,7 @@ class HeatingTerm final : public Term {
   HeatingTerm(const Params&, const ModelContext&) {}
 
   bool pairwise() const override { return false; }
+  bool uses_heating_power() const override { return true; }
 
   void apply(const StepContext& ctx, Rates& rates) const override {
     const ParticleSet& ps = ctx.ps;

@@ -39,6 +39,10 @@ struct RunSummary {
   double pairs_per_s = 0;
   long peak_rss_bytes = 0;
   double final_time = 0;
+  // Energy the sources deposited [J; J/m^2 in 1D, J/m in 2D], over the whole run (restarts
+  // included), and how many sources add heating power.
+  double source_energy = 0;
+  std::size_t heating_sources = 0;
   PhaseTimes phases;
   std::string to_json() const;
 };
@@ -128,6 +132,8 @@ class Simulation final : public Driver {
   bool initial_evaluated_ = false;
   bool have_next_dt_ = false;
   double next_dt_ = 0;
+  std::size_t heating_sources_ = 0;
+  double source_energy_ = 0;  // sum over steps of dt * the sources' power
   long checkpoint_every_ = 0;
   std::filesystem::path out_dir_;
   PhaseTimes phases_;

@@ -21,6 +21,11 @@ class Source {
   virtual void add_power(const ParticleSet& ps, double t, std::span<double> q) const {
     (void)ps, (void)t, (void)q;
   }
+  // True when add_power() adds power at some time of the run (a beam, a timed deposit);
+  // false for a source of initial fields only. A case whose heating term has no source
+  // saying true is refused (exit 2) by `check` and `run`; the run summary reports the
+  // energy the sources deposited.
+  virtual bool adds_heating_power() const { return false; }
 };
 
 }  // namespace armando

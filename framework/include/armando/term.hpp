@@ -36,6 +36,11 @@ class Term {
   // Array terms (gravity, heating): run after the pair loop, over all real particles.
   virtual void apply(const StepContext& ctx, Rates& rates) const { (void)ctx, (void)rates; }
 
+  // True for a term that turns the sources' heating power (the "heating_power" field) into
+  // heat: a case with such a term and no source whose adds_heating_power() is true is bad
+  // input, since the term would silently do nothing.
+  virtual bool uses_heating_power() const { return false; }
+
   // Limit on dt from this term (force condition etc.); +inf when it sets none.
   virtual double max_dt(const StepContext& ctx, const Rates& rates) const;
 };
