@@ -22,6 +22,9 @@ bool wants_help(int argc, char** argv);
 // InputError -> 2, RunError -> 1, anything else -> 1 with "internal error".
 int guarded(const std::function<int()>& body);
 
+// A JSON string literal: quotes, backslashes and control characters escaped.
+std::string json_string(const std::string& s);
+
 // Set up console logging (and optionally a log file).
 void setup_logging(bool quiet, const std::string& log_file = "");
 

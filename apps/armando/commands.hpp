@@ -10,4 +10,6 @@ int cmd_plugins(int argc, char** argv);
 int cmd_describe(int argc, char** argv);
 int cmd_eos(int argc, char** argv);
 int cmd_spray(int argc, char** argv);
+int cmd_import_legacy(int argc, char** argv);
+int cmd_export_legacy(int argc, char** argv);
 }  // namespace armando::app

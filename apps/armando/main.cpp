@@ -20,6 +20,8 @@ void usage(std::FILE* f) {
                "  describe CAT/NAME   the parameters of a model (--all --markdown: reference)\n"
                "  eos NAME K=V ...    pressure and sound speed of an EOS at --rho, --e\n"
                "  spray MESH --dx DX  particles on a lattice inside a tetrahedral mesh\n"
+               "  import-legacy DIR -o NEW_DIR   convert an old input.sph case folder\n"
+               "  export-legacy CASE.yaml -o DIR write a case as an old case folder\n"
                "\n"
                "  --version           print the version\n"
                "exit codes: 0 ok, 1 run failed, 2 bad input\n");
@@ -46,13 +48,21 @@ int main(int argc, char** argv) {
     const char* name;
     int (*fn)(int, char**);
   };
-  const Sub subs[] = {{"run", cmd_run},           {"check", cmd_check}, {"plugins", cmd_plugins},
-                      {"describe", cmd_describe}, {"eos", cmd_eos},     {"spray", cmd_spray}};
+  const Sub subs[] = {{"run", cmd_run},
+                      {"check", cmd_check},
+                      {"plugins", cmd_plugins},
+                      {"describe", cmd_describe},
+                      {"eos", cmd_eos},
+                      {"spray", cmd_spray},
+                      {"import-legacy", cmd_import_legacy},
+                      {"export-legacy", cmd_export_legacy}};
   for (const auto& s : subs)
     if (cmd == s.name) return s.fn(argc - 1, argv + 1);
   std::string msg = "unknown command '" + cmd + "'";
   if (cmd == "-r" || cmd.rfind("--", 0) == 0) msg = "options come after the command";
-  std::fprintf(stderr, "armando: error: %s; commands: run, check, plugins, describe, eos, spray\n",
+  std::fprintf(stderr,
+               "armando: error: %s; commands: run, check, plugins, describe, eos, spray, "
+               "import-legacy, export-legacy\n",
                msg.c_str());
   return exit_bad_input;
 }

@@ -1,5 +1,7 @@
 #include "setup_external.hpp"
 
+#include <algorithm>
+
 #include "armando/error.hpp"
 #include "armando/geometry/read_mesh.hpp"
 #include "armando/geometry/spray.hpp"
@@ -35,6 +37,14 @@ void append_particles(ParticleSet& ps, const ParticleSet& src,
       mat = c.material_index(name, SourceLocation{path.string(), 0, 0});
     }
     ps.material[i] = mat;
+  }
+  // Extra fields the file carries (a wall's surface normal, ...) come along.
+  const std::size_t first = ps.size() - src.n_real;
+  for (const auto& [name, f] : src.extras()) {
+    ExtraField& dst = ps.add_field(name, f.components, f.unit, f.checkpoint, f.output);
+    const auto nc = static_cast<std::size_t>(f.components);
+    std::copy(f.data.begin(), f.data.begin() + static_cast<std::ptrdiff_t>(src.n_real * nc),
+              dst.data.begin() + static_cast<std::ptrdiff_t>(first * nc));
   }
 }
 
