@@ -4,6 +4,7 @@
 // every number.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -351,6 +352,33 @@ TEST_F(Legacy, ExportSaysWhatDoesNotFit) {
                                "--set time.end_time=0.2 -o " + (root_ / "cfl").string());
   EXPECT_EQ(cfl.exit_code, 2);
   EXPECT_NE(cfl.err.find("time.dt is 0"), std::string::npos) << cfl.err;
+}
+
+}  // namespace
+
+namespace {
+
+// The report's examples travel to the old layout and back, and run after the round trip.
+TEST_F(Legacy, ReportExamplesRoundTripThroughTheLegacyLayout) {
+  const std::string jet =
+      std::string(ARMANDO_SOURCE_DIR) + "/configs/legacy_examples/mercury_jet/case.yaml";
+  const std::string coarse =
+      " --set particles.0.dx=2.5e-3 --set particles.1.dx=2.5e-3 --set particles.2.dx=2.5e-3";
+  const auto ex = run_command(armando_exe() + " export-legacy " + jet + coarse + " -o " +
+                              (root_ / "jet_old").string());
+  ASSERT_EQ(ex.exit_code, 0) << ex.err;
+  EXPECT_EQ(ex.out.find("does not fit"), std::string::npos) << ex.out;
+  const auto im = run_command(armando_exe() + " import-legacy " + (root_ / "jet_old").string() +
+                              " -o " + (root_ / "jet_new").string());
+  ASSERT_EQ(im.exit_code, 0) << im.err;
+  // The +200 K of the heated middle arrives as specific energy 200 * 139 J/kg.
+  const auto ps = armando::read_particle_file(root_ / "jet_new" / "particles.h5");
+  double e_max = 0;
+  for (double e : ps.e) e_max = std::max(e_max, e);
+  EXPECT_DOUBLE_EQ(e_max, 27800.0);
+  const auto run = run_command("cd " + (root_ / "jet_new").string() + " && " + armando_exe() +
+                               " run case.yaml --steps 3 --output out --quiet");
+  EXPECT_EQ(run.exit_code, 0) << run.err;
 }
 
 }  // namespace
