@@ -14,6 +14,7 @@
 #include "armando/case.hpp"
 #include "armando/eos.hpp"
 #include "armando/error.hpp"
+#include "armando/io/particle_file.hpp"
 #include "armando/plugin_loader.hpp"
 #include "armando/setup.hpp"
 #include "cli.hpp"
@@ -213,6 +214,33 @@ Export build_export(const Case& c, Registry& reg) {
       r.material = wall ? -mat : mat;
       (wall ? ex.virt : ex.real).rows.push_back(r);
     }
+  // Walls given as points (boundary shape: points) are the legacy virtual particles.
+  for (const auto& b : c.boundaries) {
+    if (!b.params.has("shape") || b.params.string("shape") != "points") continue;
+    std::vector<std::string> names;
+    const fs::path file = c.dir / b.params.string("points");
+    const ParticleSet pts = read_particle_file(file, &names);
+    const ExtraField* pn = pts.has_field("normal") ? &pts.field("normal") : nullptr;
+    for (std::size_t i = 0; i < pts.n_real; ++i) {
+      legacy::Row r;
+      for (int a = 0; a < 3; ++a) {
+        r.x[a] = pts.x[a][i];
+        r.v[a] = pn ? pn->data[3 * i + static_cast<std::size_t>(a)] : 0.0;
+      }
+      r.m = pts.m[i];
+      r.rho = pts.rho[i];
+      r.p = pts.p[i];
+      r.e = pts.e[i];
+      r.h = pts.h[i];
+      // The point's material by name, else the case's first.
+      const auto k = static_cast<std::size_t>(pts.material[i]);
+      int mat = number.front();
+      for (std::size_t q = 0; q < c.materials.size(); ++q)
+        if (k < names.size() && c.materials[q].name == names[k]) mat = number[q];
+      r.material = -mat;
+      ex.virt.rows.push_back(r);
+    }
+  }
   long idx = 1;
   for (auto& r : ex.real.rows) r.index = idx++;
   for (auto& r : ex.virt.rows) r.index = idx++;

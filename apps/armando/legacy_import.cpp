@@ -284,31 +284,56 @@ Imported import_folder(const fs::path& dir, const Registry& reg, const std::stri
     double mean_m = 0;
     for (const Row& r : real.rows) mean_m += r.m;
     mean_m /= static_cast<double>(real.rows.size());
-    bool zero_mass = false;
-    for (std::size_t i = 0; i < out.walls.size(); ++i)
-      if (!(out.walls.m[i] > 0)) {
-        out.walls.m[i] = mean_m;
-        zero_mass = true;
-      }
-    if (zero_mass)
-      as.push_back("virtual particles with mass 0 get the mean real-particle mass " + num(mean_m) +
-                   " kg, so they weigh in the pair sums as fixed wall particles do");
     const std::string why = g_part ? said(in, "G_PART") : said(in, "V_PART");
-    if (g_part && reg.has("boundary", "ghost")) {
-      out.wall_model = "ghost";
-    } else if (!g_part && reg.has("boundary", "repulsive")) {
-      out.wall_model = "repulsive";
+    // A wall model that takes the points with their normals as its surface.
+    const auto takes_points = [&](const char* model) {
+      if (!reg.has("boundary", model)) return false;
+      for (const auto& spec : reg.find("boundary", model).params)
+        if (spec.name == "points") return true;
+      return false;
+    };
+    const char* wanted = g_part ? "ghost" : "repulsive";
+    if (takes_points(wanted)) {
+      out.wall_model = wanted;
+      y += line("  # virtual particles (v_*.dat): the wall surface of boundary/" + out.wall_model +
+                    ", in walls.h5",
+                "");
+      // Ghost pressure made hydrostatic across the wall under the case's gravity.
+      std::string g;
+      if (flag(in, "GRAVITY"))
+        for (const auto& spec : reg.find("boundary", wanted).params)
+          if (spec.name == "gravity")
+            g = out.dim == 1   ? ", gravity: [-9.81, 0, 0]"
+                : out.dim == 2 ? ", gravity: [0, -9.81, 0]"
+                               : ", gravity: [0, 0, -9.81]";
+      boundaries += line(
+          "  - {type: " + out.wall_model + ", shape: points, points: walls.h5" + g + "}",
+          why + "; " + std::to_string(virt.rows.size()) + " virtual particles with their normals");
+      if (g_part)
+        as.push_back(
+            "G_PART 1: free-slip ghost walls mirror across the tangent plane of the "
+            "nearest virtual particle, as the old code did");
     } else {
       out.wall_model = "fixed_particles";
       as.push_back(std::string(g_part ? "G_PART 1 (ghost free-slip walls)"
                                       : "V_PART 1 (Liu & Liu virtual particles)") +
-                   ": the virtual particles become fixed wall particles (boundary/"
-                   "fixed_particles), the model of this build closest to the old one");
+                   ": this build has no boundary/" + wanted +
+                   " taking wall points, so the virtual particles become fixed wall particles "
+                   "(boundary/fixed_particles)");
+      y += line("  - {shape: file, path: walls.h5, kind: wall}",
+                "v_xv.dat, v_state.dat, v_other.dat: " + std::to_string(virt.rows.size()) +
+                    " virtual particles (normals kept as field 'normal')");
+      boundaries += line("  - {type: fixed_particles}", why);
+      bool zero_mass = false;
+      for (std::size_t i = 0; i < out.walls.size(); ++i)
+        if (!(out.walls.m[i] > 0)) {
+          out.walls.m[i] = mean_m;
+          zero_mass = true;
+        }
+      if (zero_mass)
+        as.push_back("virtual particles with mass 0 get the mean real-particle mass " +
+                     num(mean_m) + " kg, so they weigh in the pair sums as fixed particles do");
     }
-    y += line("  - {shape: file, path: walls.h5, kind: wall}",
-              "v_xv.dat, v_state.dat, v_other.dat: " + std::to_string(virt.rows.size()) +
-                  " virtual particles (normals kept as field 'normal')");
-    boundaries += line("  - {type: " + out.wall_model + "}", why);
   }
 
   // Terms: the scheme the switches describe, in the old code's order of rates.

@@ -6,6 +6,7 @@
 
 #include "armando/geometry/read_mesh.hpp"
 #include "armando/geometry/surface_sampling.hpp"
+#include "armando/io/particle_file.hpp"
 
 namespace armando::walls {
 namespace {
@@ -42,9 +43,9 @@ std::array<bool, 6> faces(const Params& p, const std::string& key, int dim) {
 
 std::vector<ParamSpec> WallShape::parameters() {
   return {
-      ParamSpec::choice("shape", {"plane", "box", "cylinder", "mesh"},
-                        "wall surface: a plane, the faces of a box, a cylinder (a circle in 2D) "
-                        "or the surfaces of a mesh"),
+      ParamSpec::choice("shape", {"plane", "box", "cylinder", "mesh", "points"},
+                        "wall surface: a plane, the faces of a box, a cylinder (a circle in 2D), "
+                        "the surfaces of a mesh, or points with normals from a particle file"),
       ParamSpec::choice("side", {"inside", "outside"},
                         "box, cylinder, mesh: the fluid is inside (a tank, a pipe) or outside "
                         "(an obstacle)")
@@ -73,7 +74,14 @@ std::vector<ParamSpec> WallShape::parameters() {
       ParamSpec::strings("surfaces", "mesh: surface or part ids to sample, or [all]")
           .def(std::vector<std::string>{"all"}),
       ParamSpec::real("scale", "m", "mesh: metres per mesh length unit").def(1.0).positive(),
-      ParamSpec::real("spacing", "m", "mesh: distance between surface samples")
+      ParamSpec::string("points",
+                        "points: particle file (HDF5) of wall points with a 3-component field "
+                        "'normal' (the legacy virtual particles; import-legacy writes walls.h5), "
+                        "relative to the case; the wall is two-sided")
+          .def(""),
+      ParamSpec::real("spacing", "m",
+                      "mesh: distance between surface samples; points: their spacing (0: the "
+                      "largest smoothing length in the file)")
           .def(0.0)
           .at_least(0.0),
   };
@@ -107,6 +115,9 @@ WallShape::WallShape(const Params& p, const ModelContext& ctx) : dim_(ctx.dim) {
     axis_ = dim_ == 3 ? unit(p, "axis", vec_param(p, "axis", 3)) : Vec{0, 0, 1};
     radius_ = p.real("radius");
     if (!(radius_ > 0)) p.fail("radius", "a cylinder needs radius > 0");
+  } else if (s == "points") {
+    type_ = Type::points;
+    read_points(p, ctx);
   } else {
     type_ = Type::mesh;
     if (p.string("mesh").empty()) p.fail("mesh", "shape: mesh needs the mesh file");
@@ -138,12 +149,41 @@ WallShape::WallShape(const Params& p, const ModelContext& ctx) : dim_(ctx.dim) {
       sn_.push_back(n);
     }
     if (sx_.empty()) p.fail("surfaces", "the selected surfaces have no samples");
-    // Cells of a few sample spacings; the search widens to cover any reach.
-    cell_ = 4.0 * p.real("spacing");
-    for (std::size_t k = 0; k < sx_.size(); ++k) {
-      const auto c = [&](int a) { return static_cast<long long>(std::floor(sx_[k][a] / cell_)); };
-      cells_[key(c(0), c(1), c(2))].push_back(static_cast<int>(k));
-    }
+    hash_samples(p.real("spacing"));
+  }
+}
+
+void WallShape::read_points(const Params& p, const ModelContext& ctx) {
+  if (p.string("points").empty()) p.fail("points", "shape: points needs the particle file");
+  std::filesystem::path file = p.string("points");
+  if (file.is_relative()) file = ctx.case_dir / file;
+  const ParticleSet pts = read_particle_file(file);
+  if (!pts.has_field("normal") || pts.field("normal").components != 3)
+    p.fail("points", file.string() + " has no 3-component field 'normal'");
+  const auto& nf = pts.field("normal").data;
+  double h_max = 0;
+  for (std::size_t k = 0; k < pts.n_real; ++k) {
+    Vec n{nf[3 * k], nf[3 * k + 1], nf[3 * k + 2]};
+    const double len = std::sqrt(dot(n, n));
+    if (!(len > 0))
+      p.fail("points", file.string() + ": point " + std::to_string(k) + " has a zero normal");
+    for (int a = 0; a < 3; ++a) n[a] /= len;
+    sx_.push_back(Vec{pts.x[0][k], pts.x[1][k], pts.x[2][k]});
+    sn_.push_back(n);
+    h_max = std::max(h_max, pts.h[k]);
+  }
+  if (sx_.empty()) p.fail("points", file.string() + " holds no points");
+  const double spacing = p.real("spacing") > 0 ? p.real("spacing") : h_max;
+  if (!(spacing > 0)) p.fail("spacing", "the points carry no smoothing length; give spacing");
+  hash_samples(spacing);
+}
+
+void WallShape::hash_samples(double spacing) {
+  // Cells of a few sample spacings; the search widens to cover any reach.
+  cell_ = 4.0 * spacing;
+  for (std::size_t k = 0; k < sx_.size(); ++k) {
+    const auto c = [&](int a) { return static_cast<long long>(std::floor(sx_[k][a] / cell_)); };
+    cells_[key(c(0), c(1), c(2))].push_back(static_cast<int>(k));
   }
 }
 
@@ -230,6 +270,10 @@ int WallShape::near(const Vec& x0, double reach, const Vec& disp, WallPoint* out
     w.n = sn_[static_cast<std::size_t>(s)];
     const Vec& q = sx_[static_cast<std::size_t>(s)];
     w.d = dot(Vec{x[0] - q[0], x[1] - q[1], x[2] - q[2]}, w.n);
+    if (type_ == Type::points && w.d < 0) {  // two-sided: the normal faces the particle
+      w.d = -w.d;
+      for (int a = 0; a < 3; ++a) w.n[a] = -w.n[a];
+    }
     for (int a = 0; a < 3; ++a) w.q[a] = x[a] - w.d * w.n[a];  // foot on the tangent plane
   }
   if (!(w.d > 0 && w.d < reach)) return 0;

@@ -1,5 +1,6 @@
 // The rigid surfaces the boundary models share: planes, boxes (fluid inside or outside),
-// cylinders (circles in 2D) and the sampled surfaces of a mesh. A shape answers one question
+// cylinders (circles in 2D), the sampled surfaces of a mesh, and wall points with normals
+// read from a particle file (the legacy virtual particles). A shape answers one question
 // per particle: which of its walls lie within a distance, and where -- the closest point q
 // on each, the unit normal n there pointing into the fluid, and the distance d > 0 of the
 // particle from the wall along n. A ghost is the reflection across the tangent plane at q;
@@ -44,8 +45,10 @@ class WallShape {
   bool corner_images() const { return type_ == Type::box && inside_; }
 
  private:
-  enum class Type { plane, box, cylinder, mesh };
+  enum class Type { plane, box, cylinder, mesh, points };
   int nearest_sample(const Vec& x, double reach) const;
+  void read_points(const Params& p, const ModelContext& ctx);
+  void hash_samples(double spacing);
 
   Type type_ = Type::plane;
   int dim_ = 3;

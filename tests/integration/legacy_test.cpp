@@ -382,3 +382,39 @@ TEST_F(Legacy, ReportExamplesRoundTripThroughTheLegacyLayout) {
 }
 
 }  // namespace
+
+namespace {
+
+// G_PART 1: free-slip ghost walls on the virtual particles' points and normals.
+TEST_F(Legacy, GhostFlagMakesGhostWallsOnTheVirtualParticles) {
+  std::string sph = kFigure14;
+  sph.replace(sph.find("V_PART 1"), 8, "V_PART 1 G_PART 1");
+  write_block(3, sph);
+  const auto r = import(root_ / "new");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("(boundary/ghost)"), std::string::npos) << r.out;
+  const std::string yaml = read_text(root_ / "new" / "case.yaml");
+  EXPECT_NE(yaml.find("{type: ghost, shape: points, points: walls.h5}"), std::string::npos) << yaml;
+  const auto run =
+      run_command("cd " + (root_ / "new").string() + " && " + armando_exe() +
+                  " run case.yaml --steps 3 --output out --quiet --summary-json s.json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const std::string s = read_text(root_ / "new" / "s.json");
+  EXPECT_NE(s.find("\"particles\": 27,"), std::string::npos)
+      << "virtual particles are geometry: " << s;
+  EXPECT_EQ(s.find("\"ghosts\": 0,"), std::string::npos) << s;
+  // And back: the points are the virtual particles again.
+  const auto ex =
+      run_command(armando_exe() + " export-legacy " + (root_ / "new" / "case.yaml").string() +
+                  " -o " + (root_ / "old2").string());
+  ASSERT_EQ(ex.exit_code, 0) << ex.err;
+  EXPECT_NE(read_text(root_ / "old2" / "input.sph").find("G_PART 1"), std::string::npos);
+  EXPECT_EQ(read_text(root_ / "old2" / "v_xv.dat").substr(0, 3), "98\n");
+  const auto again = run_command(armando_exe() + " import-legacy " + (root_ / "old2").string() +
+                                 " -o " + (root_ / "new2").string());
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(armando::read_particle_file(root_ / "new2" / "walls.h5").field("normal").data,
+            armando::read_particle_file(root_ / "new" / "walls.h5").field("normal").data);
+}
+
+}  // namespace
