@@ -148,7 +148,18 @@ Export build_export(const Case& c, Registry& reg) {
     s += "TRFLUKA " + g17(tr.at(0)) + " " + g17(tr.at(1)) + " " + g17(tr.at(2)) + "\n";
     s += "SFFLUKA " + g17(f.real("size_factor")) + "\nEFFLUKA " + g17(f.real("energy_factor")) +
          "\nNPFLUKA " + g17(f.real("primaries")) + "\nDTFLUKA " + g17(f.real("duration")) + "\n";
-    ex.fluka_file = (c.dir / f.string("path")).string();
+    ex.fluka_file = (c.dir / f.string("file")).string();
+    // The old code deposited at constant power from t = 0, at the initial positions.
+    if (f.has("profile") && f.string("profile") != "constant")
+      mis.push_back("source/fluka profile '" + f.string("profile") +
+                    "': the old code deposits at constant power (DTFLUKA)");
+    if (f.has("start") && f.real("start") != 0)
+      mis.push_back("source/fluka start " + g17(f.real("start")) + " s: the old code starts at 0");
+    if (f.has("resample_every") && f.integer("resample_every") != 0)
+      mis.push_back("source/fluka resample_every: the old code samples the initial positions only");
+    if (f.has("detector") && !f.string("detector").empty())
+      mis.push_back("source/fluka detector '" + f.string("detector") +
+                    "': the old code reads the file's first binning");
   }
 
   // Materials: the k-th material of an EOS family gets number first + k.

@@ -369,7 +369,7 @@ Imported import_folder(const fs::path& dir, const Registry& reg, const std::stri
                        "have (armando plugins lists what it has)");
     out.files_to_copy.push_back("fluka_binning");
     std::string s = "  - type: fluka\n";
-    s += line("    path: fluka_binning", "the legacy folder's fluka_binning, copied");
+    s += line("    file: fluka_binning", "the legacy folder's fluka_binning, copied");
     const std::vector<double> tr =
         in.has("TRFLUKA") ? in.settings.at("TRFLUKA").values : std::vector<double>{0, 0, 0};
     s += line("    translation: " + vec(tr), said(in, "TRFLUKA"));
