@@ -126,7 +126,8 @@ Simulation::Simulation(const Case& c, Registry& reg, const RunOptions& opt) : ca
     spdlog::info("restarting from {} at step {}, t = {:.6g} s", opt.restart.string(), step_, time_);
   } else {
     ps_ = make_particles(c, eos_);
-    for (auto& b : boundaries_) b->setup(ps_);
+    const GhostContext gc{time_, table_.support(), &table_};
+    for (auto& b : boundaries_) b->setup(ps_, gc);
     for (auto& s : sources_) s->initialise(ps_);
   }
   ps_.add_field("heating_power", 1, "W/m^3", false, false);
@@ -174,7 +175,7 @@ void Simulation::evaluate(double t, double dt) {
   ++evaluations_;
   auto t0 = Clock::now();
   ps_.clear_ghosts();
-  const GhostContext gc{t, table_.support()};
+  const GhostContext gc{t, table_.support(), &table_};
   for (auto& b : boundaries_) b->make_ghosts(ps_, gc);
   ghost_sum_ += static_cast<double>(ps_.ghosts());
   phases_.boundaries += seconds_since(t0);

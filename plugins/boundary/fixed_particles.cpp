@@ -13,6 +13,10 @@
 //     RhopZero after each update: a wall below its rest density would have p < 0 and pull
 //     the fluid into it (the "absorption" of fluid by boundaries). With the clamp a wall
 //     pushes or does nothing, never pulls.
+// With a motion (wall_motion.hpp: constant, sinusoidal, table) the model's wall particles --
+// those of its `materials`, or every wall when none is listed -- are moved to x0 + d(t)
+// with velocity v(t) before each evaluation (a lid, a piston); x0 is field
+// `fixed_particles.x0`. Their velocity enters the pair terms, so a moving lid drags fluid.
 // The floor is stored per particle (field `fixed_particles.rho0`, checkpointed), so it
 // follows reordering, restarts, and walls of several materials. The framework already
 // zeroes wall accelerations and the integrators do not move Kind::wall particles.
@@ -21,16 +25,18 @@
 #include <vector>
 
 #include "armando/boundary.hpp"
+#include "wall_motion.hpp"
 
 namespace armando {
 namespace {
 
 constexpr const char* kFloorField = "fixed_particles.rho0";
+constexpr const char* kRestField = "fixed_particles.x0";
 
 class FixedParticles final : public Boundary {
  public:
   static std::vector<ParamSpec> parameters() {
-    return {
+    std::vector<ParamSpec> specs{
         ParamSpec::strings("materials",
                            "materials whose particles become fixed wall particles (in addition "
                            "to regions with kind: wall)")
@@ -40,9 +46,12 @@ class FixedParticles final : public Boundary {
                            "the fluid (DualSPHysics's RhopZero floor)")
             .def(true),
     };
+    for (auto& s : walls::Motion::parameters()) specs.push_back(std::move(s));
+    return specs;
   }
 
-  FixedParticles(const Params& p, const ModelContext& ctx) : clamp_(p.boolean("clamp")) {
+  FixedParticles(const Params& p, const ModelContext& ctx)
+      : clamp_(p.boolean("clamp")), motion_(p, ctx.dim) {
     for (const auto& name : p.strings("materials")) {
       const auto it = std::find(ctx.materials.begin(), ctx.materials.end(), name);
       if (it == ctx.materials.end()) {
@@ -54,7 +63,7 @@ class FixedParticles final : public Boundary {
     }
   }
 
-  void setup(ParticleSet& ps) override {
+  void setup(ParticleSet& ps, const GhostContext&) override {
     for (std::size_t i = 0; i < ps.n_real; ++i)
       if (std::find(wall_materials_.begin(), wall_materials_.end(), ps.material[i]) !=
           wall_materials_.end()) {
@@ -64,6 +73,11 @@ class FixedParticles final : public Boundary {
     auto& floor = ps.add_field(kFloorField, 1, "kg/m^3", true, false).data;
     for (std::size_t i = 0; i < ps.n_real; ++i)
       floor[i] = ps.kind[i] == Kind::wall ? ps.rho[i] : 0.0;
+    if (motion_.moving()) {
+      auto& x0 = ps.add_field(kRestField, 3, "m", true, false).data;
+      for (std::size_t i = 0; i < ps.n_real; ++i)
+        for (int k = 0; k < 3; ++k) x0[3 * i + static_cast<std::size_t>(k)] = ps.x[k][i];
+    }
   }
 
   // After the terms: a wall at its floor that would lose density keeps it. Together with the
@@ -81,7 +95,8 @@ class FixedParticles final : public Boundary {
 
   // Runs before the neighbour search and the EOS of every evaluation: the state the pressure
   // term sees has no wall below its rest density.
-  void make_ghosts(ParticleSet& ps, const GhostContext&) override {
+  void make_ghosts(ParticleSet& ps, const GhostContext& g) override {
+    if (motion_.moving() && ps.has_field(kRestField)) move(ps, g.t);
     if (!clamp_ || !ps.has_field(kFloorField)) return;
     const double* floor = ps.field(kFloorField).data.data();
     const std::size_t n = ps.n_real;
@@ -91,7 +106,25 @@ class FixedParticles final : public Boundary {
   }
 
  private:
+  bool mine(const ParticleSet& ps, std::size_t i) const {
+    return ps.kind[i] == Kind::wall &&
+           (wall_materials_.empty() || std::find(wall_materials_.begin(), wall_materials_.end(),
+                                                 ps.material[i]) != wall_materials_.end());
+  }
+
+  void move(ParticleSet& ps, double t) const {
+    const walls::Vec d = motion_.displacement(t), v = motion_.velocity(t);
+    const double* x0 = ps.field(kRestField).data.data();
+    for (std::size_t i = 0; i < ps.n_real; ++i)
+      if (mine(ps, i))
+        for (int k = 0; k < 3; ++k) {
+          ps.x[k][i] = x0[3 * i + static_cast<std::size_t>(k)] + d[k];
+          ps.v[k][i] = v[k];
+        }
+  }
+
   bool clamp_;
+  walls::Motion motion_;
   std::vector<int> wall_materials_;
 };
 

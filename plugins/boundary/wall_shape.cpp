@@ -183,12 +183,8 @@ void WallShape::hash_samples(double spacing) {
   cell_ = 4.0 * spacing;
   for (std::size_t k = 0; k < sx_.size(); ++k) {
     const auto c = [&](int a) { return static_cast<long long>(std::floor(sx_[k][a] / cell_)); };
-    cells_[key(c(0), c(1), c(2))].push_back(static_cast<int>(k));
+    cells_[cell_key(c(0), c(1), c(2))].push_back(static_cast<int>(k));
   }
-}
-
-long long WallShape::key(long long i, long long j, long long k) const {
-  return (i * 73856093LL) ^ (j * 19349663LL) ^ (k * 83492791LL);
 }
 
 int WallShape::nearest_sample(const Vec& x, double reach) const {
@@ -201,7 +197,7 @@ int WallShape::nearest_sample(const Vec& x, double reach) const {
   for (int i = -span; i <= span; ++i)
     for (int j = -span; j <= span; ++j)
       for (int k = -sz; k <= sz; ++k) {
-        const auto it = cells_.find(key(c[0] + i, c[1] + j, c[2] + k));
+        const auto it = cells_.find(cell_key(c[0] + i, c[1] + j, c[2] + k));
         if (it == cells_.end()) continue;
         for (const int s : it->second) {
           double r2 = 0;

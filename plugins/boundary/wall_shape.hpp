@@ -23,6 +23,12 @@
 
 namespace armando::walls {
 
+// One key per cell (i, j, k) for |i|, |j|, |k| < 2^20: 21 bits each, no collisions.
+inline long long cell_key(long long i, long long j, long long k) {
+  constexpr long long off = 1LL << 20, mask = (1LL << 21) - 1;
+  return (((i + off) & mask) << 42) | (((j + off) & mask) << 21) | ((k + off) & mask);
+}
+
 struct WallPoint {
   Vec q{0, 0, 0};      // closest point on the wall
   Vec n{0, 0, 0};      // unit normal into the fluid
@@ -62,7 +68,6 @@ class WallShape {
   std::vector<Vec> sx_, sn_;
   double cell_ = 0.0;
   std::unordered_map<long long, std::vector<int>> cells_;
-  long long key(long long i, long long j, long long k) const;
 };
 
 }  // namespace armando::walls

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <string>
 
 #include "armando/case.hpp"
@@ -124,6 +125,55 @@ TEST(FixedParticles, UnknownMaterialIsAnInputError) {
         armando::Simulation sim(c, reg, opt);
       },
       armando::InputError);
+}
+
+}  // namespace
+
+namespace {
+
+// A moving lid of fixed particles: the lid material's particles follow the sinusoidal
+// motion x0 + A (sin(2 pi f t + phi) - sin phi) with its velocity, the tank stays put.
+TEST(FixedParticles, LidFollowsItsMotion) {
+  armando::Registry& reg = armando::global_registry();
+  std::string text = kCase;
+  text.replace(text.find("  - {type: fixed_particles, materials: [wall]}"), 46,
+               "  - {type: fixed_particles, materials: [wall]}\n"
+               "  - {type: fixed_particles, materials: [lid], motion: sinusoidal,\n"
+               "     amplitude: [0.01, 0], frequency: 5, phase: 0.5}");
+  text.replace(text.find("  wall:  {"), 10,
+               "  lid:   {eos: polynomial, rho0: 1000.0, a1: 4.0e5}\n  wall:  {");
+  text.replace(text.find("end_time: 1.0"), 13, "end_time: 0.02");
+  text +=
+      "  - {shape: box, min: [0.0, 0.3], max: [0.11, 0.32], dx: 0.01, offset: node, "
+      "h_factor: 1.3, material: lid}\n";
+  // The extra region goes under particles: move it there.
+  const auto region = text.substr(text.rfind("  - {shape: box, min: [0.0, 0.3]"));
+  text.erase(text.rfind("  - {shape: box, min: [0.0, 0.3]"));
+  text.insert(text.find("terms:"), region);
+  const armando::Case c = armando::load_case_text(text, fs::temp_directory_path(), {}, reg);
+  armando::RunOptions opt;
+  opt.output_dir = fs::temp_directory_path() / "armando_fixed_particles_lid";
+  fs::remove_all(opt.output_dir);
+  opt.quiet = true;
+  armando::Simulation sim(c, reg, opt);
+  const auto& ps = sim.particles();
+  std::map<std::uint64_t, double> x0;  // by id: particles are reordered now and then
+  for (std::size_t i = 0; i < ps.n_real; ++i) x0[ps.id[i]] = ps.x[0][i];
+  for (int k = 0; k < 20; ++k) sim.advance();
+  const double t = sim.time() - sim.dt();  // the last evaluation's time (leap-frog: t_n)
+  const double w = 2 * 3.14159265358979323846 * 5;
+  std::size_t lid = 0;
+  for (std::size_t i = 0; i < ps.n_real; ++i) {
+    if (ps.material[i] == 1) {  // materials: water, lid, wall
+      ++lid;
+      EXPECT_NEAR(ps.x[0][i] - x0[ps.id[i]], 0.01 * (std::sin(w * t + 0.5) - std::sin(0.5)), 1e-12);
+      EXPECT_NEAR(ps.v[0][i], 0.01 * w * std::cos(w * t + 0.5), 1e-12);
+    } else if (ps.material[i] == 2) {
+      EXPECT_EQ(ps.x[0][i], x0[ps.id[i]]) << "the tank does not move";
+    }
+  }
+  EXPECT_GT(lid, 10u);
+  fs::remove_all(opt.output_dir);
 }
 
 }  // namespace

@@ -1,17 +1,20 @@
 // Boundary handlers: wall particles, ghosts, repulsive forces.
 #pragma once
 
+#include "armando/kernel.hpp"
 #include "armando/particles.hpp"
 #include "armando/registry.hpp"
 #include "armando/step_context.hpp"
 
 namespace armando {
 
-// What a handler knows when it makes ghosts: the time of the state about to be evaluated
-// (moving walls) and the kernel support in units of h (how far from a wall to mirror).
+// What a handler knows at setup and when it makes ghosts: the time of the state about to be
+// evaluated (moving walls), the kernel support in units of h (how far from a wall to
+// mirror), and the case's kernel (initial regularisation against the summation density).
 struct GhostContext {
-  double t = 0.0;        // [s]
-  double support = 2.0;  // kernel support kappa: W(r, h) = 0 for r >= kappa h
+  double t = 0.0;                       // [s]
+  double support = 2.0;                 // kernel support kappa: W(r, h) = 0 for r >= kappa h
+  const KernelTable* kernel = nullptr;  // the case's kernel (set at setup and every step)
 };
 
 class Boundary {
@@ -20,8 +23,8 @@ class Boundary {
   static constexpr const char* category = "boundary";
   virtual ~Boundary() = default;
 
-  // Once after the particles are made (mark wall particles, read surfaces, ...).
-  virtual void setup(ParticleSet& ps) { (void)ps; }
+  // Once after the particles are made, not on a restart (mark wall particles, regularise).
+  virtual void setup(ParticleSet& ps, const GhostContext& g) { (void)ps, (void)g; }
   // Before each neighbour search: append ghost particles (ps.add_ghost) after the real ones;
   // move prescribed wall particles to their place at g.t.
   virtual void make_ghosts(ParticleSet& ps, const GhostContext& g) { (void)ps, (void)g; }
