@@ -1,0 +1,30 @@
+# 2D dam break, Martin & Moyce (1952) n^2 = 2: a water column a = 0.2 m wide and 2a = 0.4 m
+# high at the left of a tank 1 m long, released at t = 0; ghost (mirror) walls, free slip,
+# with a short-range repulsive backstop.
+# Surge front Z = x/a against T = t sqrt(2 g / a), compared with the measured points:
+#   /usr/bin/python3 validation/dam_break/compare_front.py OUT_GHOST OUT_FIXED --png front.png
+# dx = 0.005 m (40 x 80 = 3200 particles), c0 = 30 m/s (10 sqrt(2 g a)), dt = 4e-5 s.
+name: dam_break_2d_ghost
+dimension: 2
+kernel: cubic_spline
+density: continuity
+integrator: leapfrog
+time: {dt: 4.0e-5, end_time: 0.4}
+materials:
+  water: {eos: polynomial, rho0: 1000.0, a1: 9.0e5}
+particles:
+  - {shape: box, min: [0, 0], max: [0.2, 0.4], dx: 0.005, h_factor: 1.3, material: water}
+terms:
+  - {type: pressure}
+  - {type: artificial_viscosity, alpha: 0.1, beta: 0.0}
+  - {type: gravity}
+boundaries:
+  - {type: ghost, shape: box, min: [0, 0], max: [1.0, 1.0], open: [ymax], gravity: [0, -9.81]}
+  # Backstop for the surge's tip: there the pressure, and so the mirrored push, is ~0, and
+  # without it a tip particle sinks through the floor (one did by t = 0.17 s). Acts only
+  # closer than half a spacing (r0 = dx/2), so the water at rest does not feel it;
+  # D = 5 g H (Liu & Liu's suggestion for dam breaks).
+  - {type: repulsive, shape: box, min: [0, 0], max: [1.0, 1.0], open: [ymax], D: 20.0, r0: 0.0025}
+output:
+  checkpoint: false
+  writers: [{type: csv, every: 250, fields: [position, velocity, kind]}]
