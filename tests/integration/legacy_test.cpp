@@ -171,7 +171,11 @@ TEST_F(Legacy, ParticlesKeepEveryNumberAndTheWallNormals) {
   ASSERT_TRUE(walls.has_field("normal"));
   EXPECT_DOUBLE_EQ(walls.field("normal").data[2], 1.0);
   EXPECT_DOUBLE_EQ(walls.v[2][0], 0.0) << "normals are not velocities";
-  EXPECT_GT(walls.m[0], 0.0) << "mass-0 virtual particles get the mean fluid mass";
+  // V_PART 1 becomes boundary/repulsive on the points when the build has it (no mass
+  // needed), else fixed wall particles, which weigh in the pair sums and need a mass.
+  const std::string yaml = read_text(root_ / "new" / "case.yaml");
+  if (yaml.find("type: repulsive, shape: points") == std::string::npos)
+    EXPECT_GT(walls.m[0], 0.0) << "mass-0 virtual particles get the mean fluid mass";
 }
 
 TEST_F(Legacy, ToleratesOldFormAndReportsIt) {
