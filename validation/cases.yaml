@@ -27,3 +27,15 @@ cases:
     args: ["{csv}", "--t", "0.1", "--E", "1.0", "--rho0", "1.0", "--gamma", "1.4", "--dim", "2",
            "--max-shock-radius-error", "0.05",
            "--json", "{json}", "--plot", "{plot}", "--case", "sedov2d"]
+
+  - name: thermal_shock_1d
+    description: >
+      Planar thermal shock in mercury: a Gaussian deposit (27,800 J/kg, sigma 1 mm = 20 dx)
+      at rest splits into two pulses of half the Gamma0 rho0 e amplitude (within 5 %),
+      moving at c + u of the isentrope (within 1 %), with u = p/(rho c) (within 5 %).
+    config: configs/thermal_shock_1d.yaml
+    run: ["{armando}", "run", "{config}", "--output", "{out}"]
+    snapshot: "*_001000.csv"
+    compare: validation/thermal_shock/compare_thermal_shock.py
+    args: ["{out}/thermal_shock_1d_000500.csv", "{csv}", "--t", "5e-6", "1e-5",
+           "--json", "{json}", "--plot", "{plot}", "--case", "thermal_shock_1d"]

@@ -9,7 +9,10 @@ add_test(NAME validation_sedov_exact
          COMMAND ${ARMANDO_VALIDATION_PYTHON} ${_val}/sedov/test_sedov_exact.py)
 add_test(NAME validation_compare_scripts
          COMMAND ${ARMANDO_VALIDATION_PYTHON} ${_val}/selftest/test_compare_scripts.py)
+add_test(NAME validation_thermal_shock_selftest
+         COMMAND ${ARMANDO_VALIDATION_PYTHON} ${_val}/thermal_shock/test_compare_thermal_shock.py)
 set_tests_properties(validation_exact_riemann validation_sedov_exact validation_compare_scripts
+                     validation_thermal_shock_selftest
   PROPERTIES LABELS validation-quick TIMEOUT 300
              ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg")
 
@@ -53,6 +56,17 @@ armando_validation_case(sedov2d sedov_2d.yaml validation
   --plot "${_valout}/sedov2d/sedov2d.png" --json "${_valout}/sedov2d/sedov2d.json"
   --case sedov2d)
 
+# Planar thermal shock in mercury: 1,200 particles x 1,000 steps, a few seconds.
+armando_validation_case(thermal_shock_1d thermal_shock_1d.yaml validation-quick
+  ${_val}/thermal_shock/compare_thermal_shock.py
+  "${_valout}/thermal_shock_1d/thermal_shock_1d_000500.csv"
+  "${_valout}/thermal_shock_1d/thermal_shock_1d_001000.csv" --t 5e-6 1e-5
+  --plot "${_valout}/thermal_shock_1d/thermal_shock_1d.png"
+  --json "${_valout}/thermal_shock_1d/thermal_shock_1d.json" --case thermal_shock_1d)
+# 1,200 particles are too few to share among threads: on busy shared cores the per-loop
+# synchronisation of two threads took 56 s, one thread 2 s.
+set_tests_properties(validation_thermal_shock_1d_run PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
+
 # The report over the runs above (no new runs: it reads their snapshots). It needs the Sod
 # run; the Sedov case is included when its (slow, label validation) run has been made,
 # else it is listed "not run". A case that ran and fails its tolerance fails this test.
@@ -60,7 +74,7 @@ add_test(NAME validation_report
          COMMAND ${ARMANDO_VALIDATION_PYTHON} ${_val}/report.py --cases ${_val}/cases.yaml
                  --no-run --runs "${_valout}" --out "${_valout}/report")
 set_tests_properties(validation_report PROPERTIES
-  FIXTURES_REQUIRED "sod_run" LABELS validation-quick TIMEOUT 300
+  FIXTURES_REQUIRED "sod_run;thermal_shock_1d_run" LABELS validation-quick TIMEOUT 300
   # When the slow Sedov run is part of the same ctest call, wait for it (DEPENDS orders
   # without pulling it into a quick run): a half-finished run would be read as a failure.
   DEPENDS "validation_sedov2d_run;validation_sedov2d_compare"
