@@ -10,7 +10,10 @@ namespace {
 class XsphTerm final : public Term {
  public:
   static std::vector<ParamSpec> parameters() {
-    return {ParamSpec::real("epsilon", "", "weight of the neighbour-averaged velocity")
+    return {ParamSpec::real("epsilon", "",
+                            "weight of the neighbour-averaged velocity. Default 0.5: Monaghan's "
+                            "value (1989, 1994 free-surface flows); the Liu & Liu book code and "
+                            "legacy AVG_VEL cases use 0.3: set it to reproduce them")
                 .def(0.5)
                 .range(0.0, 1.0)};
   }
@@ -44,4 +47,5 @@ class XsphTerm final : public Term {
 }  // namespace armando
 
 ARMANDO_REGISTER(armando::XsphTerm, "xsph",
-                 "Monaghan's XSPH: particles move with the neighbour-averaged velocity (AVG_VEL)")
+                 "Monaghan's XSPH: particles move with the neighbour-averaged velocity (AVG_VEL); "
+                 "default epsilon 0.5, the book code's 0.3 for legacy cases")
