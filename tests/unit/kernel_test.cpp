@@ -70,6 +70,8 @@ std::vector<Case> all_cases() {
     c.push_back({"quintic", d, "{}", {1.0, 2.0}});
     c.push_back({"gaussian", d, "{}", {}});
     c.push_back({"gaussian", d, "{truncation: 2.5}", {}});
+    c.push_back({"wendland_c2", d, "{}", {}});
+    c.push_back({"wendland_c4", d, "{}", {}});
   }
   return c;
 }
@@ -182,6 +184,8 @@ TEST(Kernel, SupportRadii) {
   EXPECT_EQ(make_kernel("quintic", 2)->support(), 3.0);
   EXPECT_EQ(make_kernel("gaussian", 1)->support(), 3.0);
   EXPECT_EQ(make_kernel("gaussian", 1, "{truncation: 2.5}")->support(), 2.5);
+  EXPECT_EQ(make_kernel("wendland_c2", 3)->support(), 2.0);
+  EXPECT_EQ(make_kernel("wendland_c4", 1)->support(), 2.0);
 }
 
 TEST(Kernel, KnownValuesAtOrigin) {
@@ -194,6 +198,13 @@ TEST(Kernel, KnownValuesAtOrigin) {
   EXPECT_NEAR(make_kernel("quintic", 2)->w(0.0), 66.0 * 7.0 / (478.0 * pi), 1e-15);
   // 3D: 1/(120 pi), not the often quoted 3/(359 pi) (whose integral is 360/359).
   EXPECT_NEAR(make_kernel("quintic", 3)->w(0.0), 66.0 / (120.0 * pi), 1e-15);
+  // Wendland: alpha / h^dim at q = 0 (Dehnen & Aly 2012 table 1, for support H = 2h).
+  EXPECT_NEAR(make_kernel("wendland_c2", 1)->w(0.0), 5.0 / 8.0, 1e-15);
+  EXPECT_NEAR(make_kernel("wendland_c2", 2)->w(0.0), 7.0 / (4.0 * pi), 1e-15);
+  EXPECT_NEAR(make_kernel("wendland_c2", 3)->w(0.0), 21.0 / (16.0 * pi), 1e-15);
+  EXPECT_NEAR(make_kernel("wendland_c4", 1)->w(0.0), 3.0 / 4.0, 1e-15);
+  EXPECT_NEAR(make_kernel("wendland_c4", 2)->w(0.0), 9.0 / (4.0 * pi), 1e-15);
+  EXPECT_NEAR(make_kernel("wendland_c4", 3)->w(0.0), 495.0 / (256.0 * pi), 1e-15);
   // The truncated Gaussian sits above the untruncated pi^(-d/2) by the share of the tail
   // beyond q = 3: erfc(3) in 1D, exp(-9) in 2D, erfc(3) + 6 exp(-9)/sqrt(pi) in 3D.
   const double tail[3] = {std::erfc(3.0), std::exp(-9.0),
@@ -264,7 +275,7 @@ TEST(Kernel, TableGradientIsAntisymmetric) {
 }
 
 TEST(Kernel, UnsupportedDimensionIsInputError) {
-  for (const char* name : {"cubic_spline", "quintic", "gaussian"})
+  for (const char* name : {"cubic_spline", "quintic", "gaussian", "wendland_c2", "wendland_c4"})
     for (int d : {0, 4})
       EXPECT_THROW(make_kernel(name, d), armando::InputError) << name << " " << d;
 }
