@@ -123,8 +123,54 @@ TEST(EosCli, HelpListsTheModels) {
   const Result r = run_armando("eos --help");
   EXPECT_EQ(r.code, 0);
   EXPECT_NE(r.out.find("usage: armando eos"), std::string::npos) << r.out;
-  for (const char* m : {"ideal_gas", "polynomial", "shock", "puff"})
+  for (const char* m :
+       {"ideal_gas", "polynomial", "shock", "puff", "tait", "tillotson", "tabulated"})
     EXPECT_NE(r.out.find(m), std::string::npos) << m;
+}
+
+TEST(EosCli, TaitAndTillotson) {
+  double p = 0, c = 0;
+  // Tait, 1 % compressed: B (1.01^7 - 1), B = 1000 * 20^2 / 7.
+  Result r = run_armando("eos tait rho0=1000 c0=20 --rho 1010 --e 0 --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  ASSERT_TRUE(parse_json(r.out, p, c)) << r.out;
+  EXPECT_NEAR(p, 4122.0201204, 1e-6);
+  EXPECT_NEAR(c, 20.60602, 1e-9);
+  // Granite (Melosh 1989), compressed: the value of tests/unit/eos_test.cpp.
+  r = run_armando(
+      "eos tillotson rho0=2680 A=18e9 B=18e9 E0=16e6 a=0.5 b=1.3 alpha=5 beta=5 E_iv=3.5e6 "
+      "E_cv=18e6 --rho 3000 --e 1e6 --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  ASSERT_TRUE(parse_json(r.out, p, c)) << r.out;
+  EXPECT_NEAR(p, 7.620599157885e+09, 1e-2);
+  r = run_armando("eos tillotson rho0=2680 A=18e9 --rho 3000 --e 1e6");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("needs parameter 'B'"), std::string::npos) << r.err;
+}
+
+TEST(EosCli, TabulatedFromAFileAndItsErrors) {
+  const auto dir = std::filesystem::temp_directory_path();
+  const auto table = dir / ("armando_eos_cli_table_" + std::to_string(::getpid()) + ".txt");
+  // An ideal gas (gamma 1.4) on 2 x 2 nodes: exact in log space.
+  std::ofstream(table) << "density 2\n1 10\nenergy 2\n1e5 1e6\npressure\n4e4 4e5\n4e5 4e6\n"
+                          "sound_speed\n236.64319132398464 748.3314773547883\n"
+                          "236.64319132398464 748.3314773547883\n";
+  Result r = run_armando("eos tabulated file=" + table.string() + " rho0=1 --rho 3 --e 3e5 --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  double p = 0, c = 0;
+  ASSERT_TRUE(parse_json(r.out, p, c)) << r.out;
+  EXPECT_NEAR(p, 0.4 * 3 * 3e5, 1e-6);
+  EXPECT_NEAR(c, std::sqrt(1.4 * 0.4 * 3e5), 1e-9);
+  // Outside the table: bad input here (the state comes from the command line), naming it.
+  r = run_armando("eos tabulated file=" + table.string() + " rho0=1 --rho 30 --e 3e5");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("outside the table"), std::string::npos) << r.err;
+  // A broken table names its file and line.
+  std::ofstream(table) << "density 2\n10 1\n";
+  r = run_armando("eos tabulated file=" + table.string() + " rho0=1 --rho 3 --e 3e5");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find(table.string() + ":2:"), std::string::npos) << r.err;
+  std::filesystem::remove(table);
 }
 
 }  // namespace

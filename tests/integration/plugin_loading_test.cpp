@@ -99,7 +99,7 @@ plugins: [)" + lib.string() + R"(]
 density: continuity
 time: {dt: 1.0e-5, steps: 5}
 materials:
-  water: {eos: tait, rho0: 1000, c0: 20}
+  water: {eos: tait_example, rho0: 1000, c0: 20}
 particles:
   - {shape: box, min: [0, 0], max: [0.1, 0.1], dx: 0.01, material: water}
 terms: [{type: pressure}, {type: artificial_viscosity, alpha: 0.1, beta: 0}]
@@ -113,7 +113,7 @@ output:
 
   // describe finds it through ARMANDO_PLUGIN_PATH.
   r = run_command("ARMANDO_PLUGIN_PATH=" + lib.parent_path().string() + " " + armando_exe() +
-                  " describe eos/tait");
+                  " describe eos/tait_example");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("c0"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("m/s"), std::string::npos) << r.out;
@@ -124,7 +124,7 @@ output:
   armando::PluginLoader l(reg);
   l.load_library(lib);
   const std::string msg = error_of([&] { l.load_library(copy); });
-  EXPECT_NE(msg.find("duplicate model eos/tait"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("duplicate model eos/tait_example"), std::string::npos) << msg;
   EXPECT_NE(msg.find("libtait_eos.so"), std::string::npos) << msg;
   EXPECT_NE(msg.find("libtait_eos_copy.so"), std::string::npos) << msg;
   fs::remove_all(dir);

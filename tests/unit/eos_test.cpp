@@ -4,10 +4,16 @@
 #include "armando/eos.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <memory>
+#include <random>
 #include <span>
 #include <string>
 #include <vector>
@@ -370,12 +376,310 @@ TEST(Eos, ComputeFillsOnlyTheListedParticles) {
   }
 }
 
+// ---------------------------------------------------------------------------------------
+// tait
+
+const std::string water_tait = "{rho0: 1000, c0: 20, gamma: 7}";
+
+TEST(TaitEos, HandComputedStates) {
+  const auto eos = make_eos("tait", water_tait);
+  // B = rho0 c0^2 / gamma = 1000 * 400 / 7 = 57142.857 Pa.
+  EXPECT_NEAR(pressure(*eos, 1000.0, 0.0), 0.0, 1e-9);
+  EXPECT_NEAR(sound_speed(*eos, 1000.0, 0.0), 20.0, 1e-12);
+  // 1 % compression: p = B (1.01^7 - 1) = 57142.857 * 0.0721353521 = 4122.0201 Pa,
+  // c = 20 * 1.01^3 = 20.60602 m/s; independent of e.
+  EXPECT_NEAR(pressure(*eos, 1010.0, 0.0), 4122.0201204, 1e-6);
+  EXPECT_NEAR(pressure(*eos, 1010.0, 5e5), 4122.0201204, 1e-6);
+  EXPECT_NEAR(sound_speed(*eos, 1010.0, 0.0), 20.60602, 1e-10);
+  // Linear limit: p ~ c0^2 (rho - rho0) for small compression.
+  EXPECT_NEAR(pressure(*eos, 1000.001, 0.0), 400.0 * 0.001, 1e-5);
+  const auto shifted = make_eos("tait", "{rho0: 1000, c0: 20, background_pressure: 1e5}");
+  EXPECT_NEAR(pressure(*shifted, 1000.0, 0.0), 1e5, 1e-9);
+}
+
+TEST(TaitEos, SoundSpeedMatchesDerivative) {
+  const auto eos = make_eos("tait", water_tait);
+  for (double rho : {950.0, 1000.0, 1030.0})
+    expect_sound_speed_matches_derivative(*eos, rho, 0.0, "tait");
+}
+
+TEST(TaitEos, TensileLimitAndMissingC0) {
+  const auto eos = make_eos("tait", "{rho0: 1000, c0: 20, min_pressure: -100}");
+  EXPECT_EQ(pressure(*eos, 900.0, 0.0), -100.0);
+  EXPECT_NEAR(sound_speed(*eos, 900.0, 0.0), 20.0 * std::pow(0.9, 3.0), 1e-12);
+  EXPECT_NE(message_of_input_error("tait", "{rho0: 1000}").find("c0"), std::string::npos);
+}
+
+// ---------------------------------------------------------------------------------------
+// tillotson: the standard parameter sets (SI). Reference values: the published formula
+// (Tillotson 1962; Melosh 1989 appendix II) evaluated by an independent script (Python,
+// double precision) at states in each region; compressed and cold expanded use p_c, hot
+// expanded p_e, intermediate the interpolation in e between them.
+
+const std::string granite =
+    "{rho0: 2680, A: 18e9, B: 18e9, E0: 16e6, a: 0.5, b: 1.3, alpha: 5, beta: 5, "
+    "E_iv: 3.5e6, E_cv: 18e6}";
+const std::string basalt =
+    "{rho0: 2700, A: 26.7e9, B: 26.7e9, E0: 487e6, a: 0.5, b: 1.5, alpha: 5, beta: 5, "
+    "E_iv: 4.72e6, E_cv: 18.2e6}";
+const std::string iron =
+    "{rho0: 7860, A: 128e9, B: 105e9, E0: 9.5e6, a: 0.5, b: 1.5, alpha: 5, beta: 5, "
+    "E_iv: 1.42e6, E_cv: 8.45e6}";
+
+TEST(TillotsonEos, ValuesInEachRegion) {
+  struct State {
+    const std::string* set;
+    double rho, e, p;
+  };
+  const std::vector<State> states = {
+      {&granite, 3000, 1e6, 7.620599157885e+09},  // compressed
+      {&granite, 2400, 1e6, 2.410309013907e+09},  // cold expanded
+      {&granite, 2400, 1e7, 2.764879089265e+10},  // intermediate
+      {&granite, 1000, 3e7, 1.500000200223e+10},  // hot expanded
+      {&basalt, 3200, 2e6, 1.863209687627e+10},   // compressed
+      {&basalt, 2000, 1e7, 3.035552703062e+10},   // intermediate
+      {&basalt, 1500, 5e7, 4.093221794260e+10},   // hot expanded
+      {&iron, 9000, 1e6, 3.777037072483e+10},     // compressed
+      {&iron, 7000, 5e6, 3.805585316991e+10},     // intermediate
+      {&iron, 5000, 2e7, 5.419084108728e+10},     // hot expanded
+  };
+  for (const State& s : states) {
+    const auto eos = make_eos("tillotson", *s.set);
+    EXPECT_NEAR(pressure(*eos, s.rho, s.e), s.p, 1e-11 * std::abs(s.p))
+        << *s.set << " rho " << s.rho << " e " << s.e;
+  }
+}
+
+TEST(TillotsonEos, ReferenceStateAndBulkSoundSpeed) {
+  // At rho0 and e = 0: p = 0 and c = sqrt(A/rho0) (2592 m/s for granite, 4035 m/s iron).
+  for (const std::string* set : {&granite, &basalt, &iron}) {
+    const auto eos = make_eos("tillotson", *set);
+    const double rho0 = eos->reference_density();
+    EXPECT_EQ(pressure(*eos, rho0, 0.0), 0.0) << *set;
+  }
+  EXPECT_NEAR(sound_speed(*make_eos("tillotson", granite), 2680, 0.0), std::sqrt(18e9 / 2680),
+              1e-9);
+  EXPECT_NEAR(sound_speed(*make_eos("tillotson", iron), 7860, 0.0), std::sqrt(128e9 / 7860), 1e-9);
+}
+
+TEST(TillotsonEos, ContinuousAtRegionBoundaries) {
+  for (const std::string* set : {&granite, &basalt, &iron}) {
+    const auto eos = make_eos("tillotson", *set);
+    const YAML::Node y = YAML::Load(*set);
+    const double rho0 = y["rho0"].as<double>(), eiv = y["E_iv"].as<double>(),
+                 ecv = y["E_cv"].as<double>();
+    auto jump = [&](double r1, double e1, double r2, double e2) {
+      const double a = pressure(*eos, r1, e1), b = pressure(*eos, r2, e2);
+      return std::abs(a - b) / std::max(std::abs(a), 1e5);
+    };
+    const double d = 1e-9;
+    // mu = 0 for energies in every region (compressed | cold, intermediate, hot expanded).
+    for (double e : {0.5 * eiv, 0.5 * (eiv + ecv), 2.0 * ecv})
+      EXPECT_LT(jump(rho0 * (1 + d), e, rho0 * (1 - d), e), 1e-7) << *set << " e " << e;
+    // E_iv and E_cv at several expanded densities.
+    for (double eta : {0.3, 0.7, 0.95}) {
+      EXPECT_LT(jump(eta * rho0, eiv * (1 - d), eta * rho0, eiv * (1 + d)), 1e-7) << *set;
+      EXPECT_LT(jump(eta * rho0, ecv * (1 - d), eta * rho0, ecv * (1 + d)), 1e-7) << *set;
+    }
+  }
+}
+
+TEST(TillotsonEos, SoundSpeedMatchesDerivativeInEachRegion) {
+  const auto eos = make_eos("tillotson", granite);
+  for (auto [rho, e] : std::vector<std::pair<double, double>>{
+           {3000, 1e6}, {2600, 1e6}, {2400, 1e7}, {2000, 3e7}, {3500, 5e7}})
+    expect_sound_speed_matches_derivative(*eos, rho, e, "tillotson granite");
+}
+
+TEST(TillotsonEos, BadParametersAndStates) {
+  EXPECT_NE(message_of_input_error(
+                "tillotson",
+                "{rho0: 2680, A: 18e9, B: 18e9, E0: 16e6, a: 0.5, b: 1.3, alpha: 5, beta: 5, "
+                "E_iv: 3.5e6, E_cv: 1e6}")
+                .find("E_cv"),
+            std::string::npos);
+  // e < -E0 eta^2 makes w = e/(E0 eta^2) + 1 vanish: outside the model.
+  EXPECT_THROW(pressure(*make_eos("tillotson", granite), 2680, -2e7), armando::RunError);
+}
+
+// ---------------------------------------------------------------------------------------
+// tabulated: analytic models sampled into tables (log-spaced nodes) and read back.
+
+std::vector<double> log_nodes(double lo, double hi, int n) {
+  std::vector<double> v;
+  for (int i = 0; i < n; ++i) v.push_back(lo * std::pow(hi / lo, i / (n - 1.0)));
+  return v;
+}
+
+// Write `eos` sampled on rho x e nodes in the documented layout; returns the file.
+std::filesystem::path write_table(const std::string& stem, const Eos& eos,
+                                  const std::vector<double>& rho, const std::vector<double>& e) {
+  const auto f = std::filesystem::temp_directory_path() /
+                 ("armando_eos_table_" + std::to_string(::getpid()) + "_" + stem + ".txt");
+  std::ofstream out(f);
+  out.precision(17);
+  out << "# " << stem << " sampled\ndensity " << rho.size() << "\n";
+  for (double r : rho) out << r << "\n";
+  out << "energy " << e.size() << "\n";
+  for (double x : e) out << x << " ";
+  for (int what = 0; what < 2; ++what) {
+    out << (what == 0 ? "\npressure\n" : "\nsound_speed\n");
+    for (double r : rho) {
+      for (double x : e) out << (what == 0 ? pressure(eos, r, x) : sound_speed(eos, r, x)) << " ";
+      out << "\n";
+    }
+  }
+  return f;
+}
+
+std::shared_ptr<Eos> make_table_eos(const std::filesystem::path& f, double rho0,
+                                    const std::string& more = "") {
+  return make_eos("tabulated",
+                  "{file: '" + f.string() + "', rho0: " + std::to_string(rho0) + more + "}");
+}
+
+TEST(TabulatedEos, IdealGasIsReproducedAtOffGridPoints) {
+  // p = (gamma-1) rho e and c = sqrt(gamma (gamma-1) e) are power laws: bilinear in the logs
+  // is exact for them, so only rounding remains, inside and (extrapolated) outside.
+  const auto gas = make_eos("ideal_gas", "{gamma: 1.4}");
+  const auto f = write_table("ideal_gas", *gas, log_nodes(0.1, 10, 9), log_nodes(1e4, 1e7, 13));
+  const auto tab = make_table_eos(f, 1.0);
+  const auto ext = make_table_eos(f, 1.0, ", outside: extrapolate");
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int k = 0; k < 200; ++k) {
+    const double rho = 0.1 * std::pow(100.0, u(rng)), e = 1e4 * std::pow(1e3, u(rng));
+    EXPECT_NEAR(pressure(*tab, rho, e), pressure(*gas, rho, e), 1e-12 * pressure(*gas, rho, e));
+    EXPECT_NEAR(sound_speed(*tab, rho, e), sound_speed(*gas, rho, e),
+                1e-12 * sound_speed(*gas, rho, e));
+  }
+  EXPECT_NEAR(pressure(*ext, 50.0, 3e7), pressure(*gas, 50.0, 3e7),
+              1e-11 * pressure(*gas, 50.0, 3e7));
+  std::filesystem::remove(f);
+}
+
+TEST(TabulatedEos, ShockEosToTheInterpolationError) {
+  // Mercury's Mie-Grueneisen shock EOS in compression, 1.1 .. 1.5 rho0, e 1e3 .. 1e6 J/kg.
+  // Bilinear interpolation of f = ln p in (x, y) = (ln rho, ln e) errs by at most
+  // hx^2/8 max|f_xx| + hy^2/8 max|f_yy| over the cell: checked at every cell's centre (where
+  // the error peaks) and at random points, with the second derivatives by differences. A
+  // table with twice the nodes errs four times less (second order).
+  const auto shock = make_eos("shock", "{rho0: 13540, c0: 1490, gamma0: 1.96, s: 2.047}");
+  auto lnp = [&](double x, double y) {
+    return std::log(pressure(*shock, std::exp(x), std::exp(y)));
+  };
+  double worst[2] = {0, 0};
+  for (int level = 0; level < 2; ++level) {
+    const int n = 1 + (16 << level), m = 1 + (12 << level);
+    const auto rho = log_nodes(14894, 20310, n), e = log_nodes(1e3, 1e6, m);
+    const auto f = write_table("shock" + std::to_string(level), *shock, rho, e);
+    const auto tab = make_table_eos(f, 13540);
+    for (int i = 0; i + 1 < n; ++i)
+      for (int j = 0; j + 1 < m; ++j) {
+        const double x0 = std::log(rho[i]), x1 = std::log(rho[i + 1]);
+        const double y0 = std::log(e[j]), y1 = std::log(e[j + 1]);
+        const double hx = x1 - x0, hy = y1 - y0, d = 1e-3;
+        double fxx = 0, fyy = 0;
+        for (double x : {x0 + d, 0.5 * (x0 + x1), x1 - d})
+          for (double y : {y0 + d, 0.5 * (y0 + y1), y1 - d}) {
+            fxx = std::max(fxx, std::abs(lnp(x + d, y) - 2 * lnp(x, y) + lnp(x - d, y)) / (d * d));
+            fyy = std::max(fyy, std::abs(lnp(x, y + d) - 2 * lnp(x, y) + lnp(x, y - d)) / (d * d));
+          }
+        const double bound = 1.2 * (hx * hx / 8 * fxx + hy * hy / 8 * fyy) + 1e-13;
+        for (double tx : {0.5, 0.25, 0.8})
+          for (double ty : {0.5, 0.7, 0.1}) {
+            const double x = x0 + tx * hx, y = y0 + ty * hy;
+            const double err =
+                std::abs(std::log(pressure(*tab, std::exp(x), std::exp(y))) - lnp(x, y));
+            EXPECT_LE(err, bound) << "cell " << i << ", " << j << " level " << level;
+            worst[level] = std::max(worst[level], err);
+          }
+      }
+    std::filesystem::remove(f);
+  }
+  std::printf("shock EOS table: max |ln p error| %.3g (17 x 13 nodes), %.3g (33 x 25)\n", worst[0],
+              worst[1]);
+  EXPECT_GT(worst[0], 1e-6) << "the test must see an interpolation error";
+  EXPECT_GT(worst[0] / worst[1], 3.5);
+  EXPECT_LT(worst[0] / worst[1], 4.5);
+}
+
+TEST(TabulatedEos, OutsideTheTableIsARunErrorNamingTheRange) {
+  const auto gas = make_eos("ideal_gas", "{gamma: 1.4}");
+  const auto f = write_table("range", *gas, log_nodes(0.1, 10, 3), log_nodes(1e4, 1e7, 3));
+  const auto tab = make_table_eos(f, 1.0);
+  // The end nodes themselves are inside.
+  EXPECT_NEAR(pressure(*tab, 10.0, 1e7), 0.4 * 10 * 1e7, 1e-6);
+  EXPECT_NEAR(pressure(*tab, 0.1, 1e4), 0.4 * 0.1 * 1e4, 1e-9);
+  for (auto [rho, e] : std::vector<std::pair<double, double>>{{20, 1e5}, {1, 2e7}, {0.05, 1e5}}) {
+    try {
+      pressure(*tab, rho, e);
+      ADD_FAILURE() << "no error at " << rho << ", " << e;
+    } catch (const armando::RunError& x) {
+      const std::string m = x.what();
+      EXPECT_NE(m.find("outside the table"), std::string::npos) << m;
+      EXPECT_NE(m.find(f.string()), std::string::npos) << m;
+      EXPECT_NE(m.find("rho 0.1 .. 10 kg/m^3"), std::string::npos) << m;
+      EXPECT_NE(m.find("outside: extrapolate"), std::string::npos) << m;
+    }
+  }
+  EXPECT_THROW(pressure(*make_table_eos(f, 1.0, ", outside: extrapolate"), 1.0, 0.0),
+               armando::RunError)
+      << "e <= 0 has no log, even extrapolated";
+  std::filesystem::remove(f);
+}
+
+TEST(TabulatedEos, BadTablesNameFileLineAndFault) {
+  const auto dir = std::filesystem::temp_directory_path();
+  auto error_for = [&](const std::string& name, const std::string& text,
+                       const std::string& more = "") {
+    const auto f = dir / ("armando_bad_table_" + std::to_string(::getpid()) + "_" + name + ".txt");
+    std::ofstream(f) << text;
+    std::string m = "(no error)";
+    try {
+      make_table_eos(f, 1.0, more);
+    } catch (const armando::InputError& x) {
+      m = x.what();
+    }
+    std::filesystem::remove(f);
+    return std::make_pair(f.string(), m);
+  };
+  const std::string good_tail = "pressure\n1 2\n3 4\nsound_speed\n1 1\n1 1\n";
+  struct Bad {
+    std::string name, text, where, what;
+  };
+  const std::vector<Bad> bad = {
+      {"order", "density 2\n1\n1\nenergy 2\n1 2\n" + good_tail, ":3:", "must increase strictly"},
+      {"zero", "density 2\n0 1\nenergy 2\n1 2\n" + good_tail, ":2:", "not positive"},
+      {"short", "density 2\n1 2\nenergy 2\n1 2\npressure\n1 2 3\n", ":6:", "too few values"},
+      {"word", "density 2\n1 2\nenergy 2\n1 x\n" + good_tail, ":4:", "'x'"},
+      {"section", "density 2\n1 2\nenrgy 2\n1 2\n" + good_tail, ":3:", "expected 'energy'"},
+      {"extra", "density 2\n1 2\nenergy 2\n1 2\n" + good_tail + "5\n", ":11:", "unexpected '5'"},
+      {"falls", "density 2\n1 2\nenergy 2\n1 2\npressure\n1 2\n3 2.5\nsound_speed\n1 1\n1 1\n",
+       ":7:", "pressure falls with energy"},
+      {"speed", "density 2\n1 2\nenergy 2\n1 2\npressure\n1 2\n3 4\nsound_speed\n1 -1\n1 1\n",
+       ":9:", "sound speed"},
+  };
+  for (const Bad& b : bad) {
+    const auto [file, m] = error_for(b.name, b.text);
+    EXPECT_NE(m.find(file + b.where), std::string::npos) << b.name << ": " << m;
+    EXPECT_NE(m.find(b.what), std::string::npos) << b.name << ": " << m;
+  }
+  // The monotonic check can be turned off.
+  EXPECT_EQ(error_for("falls_ok", bad[6].text, ", check_monotonic: false").second, "(no error)");
+  EXPECT_NE(message_of_input_error("tabulated", "{file: /nonexistent/table.txt, rho0: 1}")
+                .find("/nonexistent/table.txt"),
+            std::string::npos);
+}
+
 TEST(Eos, NonPositiveDensityIsARunError) {
   for (auto [name, yaml] :
        std::vector<std::pair<std::string, std::string>>{{"ideal_gas", "{}"},
                                                         {"polynomial", water_poly},
                                                         {"shock", mercury},
-                                                        {"puff", graphite}}) {
+                                                        {"puff", graphite},
+                                                        {"tait", water_tait},
+                                                        {"tillotson", granite}}) {
     const auto eos = make_eos(name, yaml);
     EXPECT_THROW(pressure(*eos, 0.0, 1.0), armando::RunError) << name;
     EXPECT_THROW(pressure(*eos, std::nan(""), 1.0), armando::RunError) << name;
@@ -430,9 +734,10 @@ TEST(IdealGasEos, ReferenceEnergyIsCvT0) {
     EXPECT_EQ(reference_energy(*eos, rho, 717.0 * 293.15), 717.0 * 293.15);
 }
 
-TEST(Eos, AllFourAreRegistered) {
+TEST(Eos, AllAreRegistered) {
   const auto names = armando::global_registry().names("eos");
-  for (const char* n : {"ideal_gas", "polynomial", "shock", "puff"})
+  for (const char* n :
+       {"ideal_gas", "polynomial", "shock", "puff", "tait", "tillotson", "tabulated"})
     EXPECT_NE(std::find(names.begin(), names.end(), n), names.end()) << n;
 }
 

@@ -3,7 +3,9 @@
 // independent of the specific energy. Sound speed from the derivative:
 //   c^2 = dp/drho = c0^2 (rho/rho0)^(gamma-1).
 // This file is the whole plugin: the model, its declared parameters, its registration and
-// the library's entry point.
+// the library's entry point. armando has a built-in `tait` (plugins/eos/tait.cpp); this
+// example registers its own under another name, `tait_example`, since two models with one
+// name are an error.
 #include <algorithm>
 #include <cmath>
 
@@ -49,5 +51,6 @@ class TaitEos final : public armando::Eos {
 
 }  // namespace tait
 
-ARMANDO_REGISTER(tait::TaitEos, "tait", "Tait EOS p = B((rho/rho0)^gamma - 1) (example plugin)")
+ARMANDO_REGISTER(tait::TaitEos, "tait_example",
+                 "Tait EOS p = B((rho/rho0)^gamma - 1) (out-of-tree example plugin)")
 ARMANDO_PLUGIN_LIBRARY()
