@@ -166,5 +166,71 @@ TEST(ContinuityDensity, LinearVelocityFieldGivesMinusRhoDivV) {
   }
 }
 
+// Density diffusion: the pair sums cancel in sum_i (m_i/rho_i) D_i (no volume integral of
+// density is made or lost) to rounding, on a random cloud with random rho, c, h, and a wall
+// particle (left out of the diffusion); uniform density diffuses nothing.
+TEST(ContinuityDensity, DiffusionConservesTheDensityIntegral) {
+  for (const char* form : {"molteni", "fourtakas"})
+    for (int dim : {2, 3}) {
+      testing::CloudRanges r;
+      r.rho[0] = 990.0, r.rho[1] = 1010.0;
+      ParticleSet ps = testing::random_cloud(dim, 300, 11, r);
+      ps.kind[7] = Kind::wall;
+      const KernelTable kt{CubicSplineKernel(dim)};
+      const auto blocks = all_pairs_blocks(ps, kt);
+      std::vector<const Eos*> eos;
+      const StepContext ctx{ps, kt, eos, dim, 0.0, 0.0, 0};
+      auto plain = scheme("continuity", dim);
+      auto diff = make_model<DensityScheme>(
+          "continuity", std::string("{diffusion: ") + form + ", delta: 0.1}", dim);
+      double total = 0.0, scale = 0.0;
+      for (std::size_t i = 0; i < ps.n_real; ++i) {
+        const double d = diff->rate(i, blocks[i], ctx) - plain->rate(i, blocks[i], ctx);
+        if (i == 7) EXPECT_EQ(d, 0.0) << "walls keep their own density law";
+        total += ps.m[i] / ps.rho[i] * d;
+        scale += std::abs(ps.m[i] / ps.rho[i] * d);
+      }
+      EXPECT_GT(scale, 0.0);
+      EXPECT_LT(std::abs(total), 1e-13 * scale) << form << " " << dim << "D";
+    }
+}
+
+TEST(ContinuityDensity, DiffusionOfUniformAndOfHydrostaticDensity) {
+  // Uniform rho: Molteni gives nothing, and so does Fourtakas without gravity (with it, a
+  // uniform column is not at rest). rho = rho0 (1 + g (H - y)/c^2), hydrostatic to first
+  // order: Molteni diffuses it where the lattice ends (its sum is a Laplacian only in the
+  // bulk), Fourtakas removes the hydrostatic part pair by pair, everywhere.
+  const double c = 20.0, g = 9.81;
+  Lattice L(2, 15, 1.3);
+  for (std::size_t i = 0; i < L.ps.n_real; ++i) L.ps.c[i] = c;
+  const StepContext ctx = L.ctx();
+  auto molteni = make_model<DensityScheme>("continuity", "{diffusion: molteni}", 2);
+  auto fourtakas = make_model<DensityScheme>("continuity", "{diffusion: fourtakas}", 2);
+  auto no_g = make_model<DensityScheme>("continuity", "{diffusion: fourtakas, g: [0, 0, 0]}", 2);
+  int nonzero = 0;
+  for (std::size_t i = 0; i < L.ps.n_real; ++i) {
+    ASSERT_EQ(molteni->rate(i, L.blocks[i], ctx), 0.0);
+    ASSERT_EQ(no_g->rate(i, L.blocks[i], ctx), 0.0);
+    nonzero += fourtakas->rate(i, L.blocks[i], ctx) != 0.0;
+  }
+  EXPECT_GT(nonzero, 0) << "a uniform column under gravity diffuses towards hydrostatic";
+  for (std::size_t i = 0; i < L.ps.n_real; ++i)
+    L.ps.rho[i] = rho0 * (1.0 + g * (L.extent - L.ps.x[1][i]) / (c * c));
+  L.blocks = all_pairs_blocks(L.ps, L.kt);
+  double worst_m = 0.0, worst_f = 0.0;
+  for (std::size_t i = 0; i < L.ps.n_real; ++i) {
+    worst_m = std::max(worst_m, std::abs(molteni->rate(i, L.blocks[i], ctx)));
+    worst_f = std::max(worst_f, std::abs(fourtakas->rate(i, L.blocks[i], ctx)));
+  }
+  // Scale: delta h c |grad rho| / h.
+  const double scale = 0.1 * L.ps.h[0] * c * rho0 * g / (c * c) / L.ps.h[0];
+  std::printf("hydrostatic density: |D| molteni %.3g, fourtakas %.3g kg/m^3/s (scale %.3g)\n",
+              worst_m, worst_f, scale);
+  EXPECT_GT(worst_m, 0.1 * scale);
+  // What Fourtakas leaves is of relative order g H / c^2 = 3.4e-3 (the pair uses rho_ij
+  // where this profile has rho0).
+  EXPECT_LT(worst_f, 5e-3 * worst_m);
+}
+
 }  // namespace
 }  // namespace armando
