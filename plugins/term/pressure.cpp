@@ -6,9 +6,14 @@
 //   or F_ij = (p_i + p_j)/(rho_i rho_j)  (form: product, PA_SPH 0).
 // F_ij is symmetric and grad_i W_ij antisymmetric, so momentum, angular momentum and total
 // energy (kinetic + internal) are conserved pair by pair.
+// correction: bonet_lok replaces grad_i W_ij by L_i grad_i W_ij (armando/kernel_correction.hpp,
+// Bonet & Lok 1999): gradients first-order consistent near free surfaces and on disordered
+// particles, at the price of exact momentum and energy conservation. L_i is linear, so the
+// force sums stay those of the plain form and L_i is applied once per particle.
 #include <string>
 #include <vector>
 
+#include "armando/kernel_correction.hpp"
 #include "armando/pair_sum.hpp"
 #include "armando/term.hpp"
 
@@ -21,9 +26,16 @@ class PressureTerm final : public Term {
     return {ParamSpec::choice("form", {"squares", "product"},
                               "symmetrisation: squares p_i/rho_i^2 + p_j/rho_j^2 (PA_SPH 1), "
                               "product (p_i + p_j)/(rho_i rho_j) (PA_SPH 0)")
-                .def("squares")};
+                .def("squares"),
+            ParamSpec::choice("correction", {"none", "bonet_lok"},
+                              "kernel gradient correction: none, or Bonet & Lok 1999 (first-order "
+                              "consistent; momentum no longer conserved exactly)")
+                .def("none")};
   }
-  PressureTerm(const Params& p, const ModelContext&) : squares_(p.string("form") == "squares") {}
+  PressureTerm(const Params& p, const ModelContext& ctx)
+      : squares_(p.string("form") == "squares"),
+        corrected_(p.string("correction") == "bonet_lok"),
+        dim_(ctx.dim) {}
 
   // F_ij = P_i + P_j with P = p/rho^2 (squares), or (p_i + p_j)/(rho_i rho_j) = Q_i Q_j
   // (p_i + p_j) with Q = 1/rho (product): per-particle factors, no division per pair.
@@ -45,10 +57,16 @@ class PressureTerm final : public Term {
 
   void accumulate(std::size_t i, const NeighbourBlock& b, const StepContext& ctx,
                   ParticleRates& r) const override {
-    if (squares_)
+    if (corrected_) {
+      if (squares_)
+        run_corrected<true>(i, b, ctx, r);
+      else
+        run_corrected<false>(i, b, ctx, r);
+    } else if (squares_) {
       run<true>(i, b, ctx, r);
-    else
+    } else {
       run<false>(i, b, ctx, r);
+    }
   }
 
  private:
@@ -74,9 +92,40 @@ class PressureTerm final : public Term {
     r.dedt += 0.5 * s[3];
   }
 
+  // The same sums with L_i: a = -L S with S = sum m_j F_ij grad W, and the work
+  // sum m_j F_ij dv . L grad W = sum_ab L_ab T_ab with T_ab = sum m_j F_ij dv_a g_b.
+  template <bool Squares>
+  void run_corrected(std::size_t i, const NeighbourBlock& block, const StepContext& ctx,
+                     ParticleRates& r) const {
+    const FieldView f(ctx.ps);
+    const BlockView b(block);
+    const double* fac = factor_.data();
+    const double fi = fac[i], pi = f.p[i];
+    const auto s = pair_sums<12>(b.n, [&](std::size_t k, double(&t)[12]) {
+      const Index j = b.j[k];
+      const double fij = Squares ? fi + fac[j] : fi * fac[j] * (pi + f.p[j]);
+      const double mf = f.m[j] * fij;
+      const double g[3] = {mf * b.gx[k], mf * b.gy[k], mf * b.gz[k]};
+      const double dv[3] = {b.dvx[k], b.dvy[k], b.dvz[k]};
+      for (int a = 0; a < 3; ++a) t[a] = g[a];
+      for (int a = 0; a < 3; ++a)
+        for (int c = 0; c < 3; ++c) t[3 + 3 * a + c] = dv[a] * g[c];
+    });
+    const GradientCorrection L = bonet_lok_correction(ctx.ps, i, block, dim_);
+    double a[3] = {s[0], s[1], s[2]};
+    L.apply(a[0], a[1], a[2]);
+    double work = 0.0;
+    for (int x = 0; x < 3; ++x)
+      for (int c = 0; c < 3; ++c) work += L.L[x][c] * s[static_cast<std::size_t>(3 + 3 * x + c)];
+    for (int d = 0; d < 3; ++d) r.a[d] -= a[d];
+    r.dedt += 0.5 * work;
+  }
+
   // p/rho^2 (squares) or 1/rho (product) of every particle, ghosts included (begin()).
   std::vector<double> factor_;
   bool squares_;
+  bool corrected_;
+  int dim_;
 };
 
 }  // namespace
