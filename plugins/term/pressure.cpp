@@ -59,65 +59,51 @@ class PressureTerm final : public Term {
                   ParticleRates& r) const override {
     if (corrected_) {
       if (squares_)
-        run_corrected<true>(i, b, ctx, r);
+        run<true, true>(i, b, ctx, r);
       else
-        run_corrected<false>(i, b, ctx, r);
+        run<false, true>(i, b, ctx, r);
     } else if (squares_) {
-      run<true>(i, b, ctx, r);
+      run<true, false>(i, b, ctx, r);
     } else {
-      run<false>(i, b, ctx, r);
+      run<false, false>(i, b, ctx, r);
     }
   }
 
  private:
-  template <bool Squares>
+  // Plain: a = -S, S = sum m_j F_ij grad W, and the work sum m_j F_ij dv . grad W.
+  // Corrected: a = -L S, and the work sum m_j F_ij dv . L grad W = sum_ab L_ab T_ab with
+  // T_ab = sum m_j F_ij dv_a g_b (9 sums instead of 1).
+  template <bool Squares, bool Corrected>
   void run(std::size_t i, const NeighbourBlock& block, const StepContext& ctx,
            ParticleRates& r) const {
+    constexpr std::size_t S = Corrected ? 12 : 4;
     const FieldView f(ctx.ps);
     const BlockView b(block);
     const double* fac = factor_.data();
     const double fi = fac[i], pi = f.p[i];
-    const auto s = pair_sums<4>(b.n, [&](std::size_t k, double(&t)[4]) {
-      const Index j = b.j[k];
-      const double fij = Squares ? fi + fac[j] : fi * fac[j] * (pi + f.p[j]);
-      const double mf = f.m[j] * fij;
-      t[0] = mf * b.gx[k];
-      t[1] = mf * b.gy[k];
-      t[2] = mf * b.gz[k];
-      t[3] = mf * (b.dvx[k] * b.gx[k] + b.dvy[k] * b.gy[k] + b.dvz[k] * b.gz[k]);
-    });
-    r.a[0] -= s[0];
-    r.a[1] -= s[1];
-    r.a[2] -= s[2];
-    r.dedt += 0.5 * s[3];
-  }
-
-  // The same sums with L_i: a = -L S with S = sum m_j F_ij grad W, and the work
-  // sum m_j F_ij dv . L grad W = sum_ab L_ab T_ab with T_ab = sum m_j F_ij dv_a g_b.
-  template <bool Squares>
-  void run_corrected(std::size_t i, const NeighbourBlock& block, const StepContext& ctx,
-                     ParticleRates& r) const {
-    const FieldView f(ctx.ps);
-    const BlockView b(block);
-    const double* fac = factor_.data();
-    const double fi = fac[i], pi = f.p[i];
-    const auto s = pair_sums<12>(b.n, [&](std::size_t k, double(&t)[12]) {
+    const auto s = pair_sums<S>(b.n, [&](std::size_t k, double(&t)[S]) {
       const Index j = b.j[k];
       const double fij = Squares ? fi + fac[j] : fi * fac[j] * (pi + f.p[j]);
       const double mf = f.m[j] * fij;
       const double g[3] = {mf * b.gx[k], mf * b.gy[k], mf * b.gz[k]};
       const double dv[3] = {b.dvx[k], b.dvy[k], b.dvz[k]};
-      for (int a = 0; a < 3; ++a) t[a] = g[a];
-      for (int a = 0; a < 3; ++a)
-        for (int c = 0; c < 3; ++c) t[3 + 3 * a + c] = dv[a] * g[c];
+      for (std::size_t a = 0; a < 3; ++a) t[a] = g[a];
+      if constexpr (Corrected) {
+        for (std::size_t a = 0; a < 3; ++a)
+          for (std::size_t c = 0; c < 3; ++c) t[3 + 3 * a + c] = dv[a] * g[c];
+      } else {
+        t[3] = mf * (b.dvx[k] * b.gx[k] + b.dvy[k] * b.gy[k] + b.dvz[k] * b.gz[k]);
+      }
     });
-    const GradientCorrection L = bonet_lok_correction(ctx.ps, i, block, dim_);
-    double a[3] = {s[0], s[1], s[2]};
-    L.apply(a[0], a[1], a[2]);
-    double work = 0.0;
-    for (int x = 0; x < 3; ++x)
-      for (int c = 0; c < 3; ++c) work += L.L[x][c] * s[static_cast<std::size_t>(3 + 3 * x + c)];
-    for (int d = 0; d < 3; ++d) r.a[d] -= a[d];
+    double acc[3] = {s[0], s[1], s[2]}, work = s[3];
+    if constexpr (Corrected) {
+      const GradientCorrection L = bonet_lok_correction(ctx.ps, i, block, dim_);
+      L.apply(acc[0], acc[1], acc[2]);
+      work = 0.0;
+      for (std::size_t a = 0; a < 3; ++a)
+        for (std::size_t c = 0; c < 3; ++c) work += L.L[a][c] * s[3 + 3 * a + c];
+    }
+    for (int d = 0; d < 3; ++d) r.a[d] -= acc[d];
     r.dedt += 0.5 * work;
   }
 
