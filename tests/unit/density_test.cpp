@@ -186,7 +186,9 @@ TEST(ContinuityDensity, DiffusionConservesTheDensityIntegral) {
       double total = 0.0, scale = 0.0;
       for (std::size_t i = 0; i < ps.n_real; ++i) {
         const double d = diff->rate(i, blocks[i], ctx) - plain->rate(i, blocks[i], ctx);
-        if (i == 7) EXPECT_EQ(d, 0.0) << "walls keep their own density law";
+        if (i == 7) {
+          EXPECT_EQ(d, 0.0) << "walls keep their own density law";
+        }
         total += ps.m[i] / ps.rho[i] * d;
         scale += std::abs(ps.m[i] / ps.rho[i] * d);
       }
