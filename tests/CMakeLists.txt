@@ -1,8 +1,11 @@
 # Each tests/<area>/<name>_test.cpp is one GoogleTest executable, labelled by its folder
-# (unit, integration, validation-quick). Tests find the app, plugins and fixtures through
-# the compile definitions below.
+# (unit, integration, validation-quick, fixtures). Tests find the app, plugins and the meshes
+# made at build time through the compile definitions below. ARMANDO_FIXTURES is the optional
+# folder of outside tools' files beside the repository: only the `fixtures` label reads it,
+# and its tests skip when it is absent.
 find_package(GTest REQUIRED)
 include(GoogleTest)
+include(${CMAKE_CURRENT_SOURCE_DIR}/meshes.cmake)
 get_filename_component(ARMANDO_FIXTURES "${CMAKE_SOURCE_DIR}/../shared/fixtures" ABSOLUTE)
 
 function(armando_add_test_dir dir label)
@@ -17,9 +20,9 @@ function(armando_add_test_dir dir label)
     target_compile_definitions(${target} PRIVATE
       ARMANDO_SOURCE_DIR="${CMAKE_SOURCE_DIR}" ARMANDO_BINARY_DIR="${CMAKE_BINARY_DIR}"
       ARMANDO_APP="$<TARGET_FILE:armando>" ARMANDO_FIXTURES="${ARMANDO_FIXTURES}"
-      ARMANDO_PLUGIN_DIR="${ARMANDO_PLUGIN_BUILD_DIR}")
+      ARMANDO_TEST_MESHES="${ARMANDO_TEST_MESHES}" ARMANDO_PLUGIN_DIR="${ARMANDO_PLUGIN_BUILD_DIR}")
     armando_warnings(${target})
-    add_dependencies(${target} armando armando_plugins)
+    add_dependencies(${target} armando armando_plugins armando_test_meshes)
     gtest_discover_tests(${target} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
   endforeach()
 endfunction()
@@ -27,6 +30,7 @@ endfunction()
 armando_add_test_dir(unit unit)
 armando_add_test_dir(integration integration)
 armando_add_test_dir(validation validation-quick)
+armando_add_test_dir(fixtures fixtures)
 
 # Extra test definitions that are not single GoogleTest files (scripts, out-of-tree builds).
 file(GLOB extra_cmake CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*/tests.cmake")

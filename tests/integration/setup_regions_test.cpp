@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 
 #include "armando/case.hpp"
+#include "armando/geometry/read_mesh.hpp"
 #include "armando/io/particle_file.hpp"
 #include "armando/plugin_loader.hpp"
 #include "armando/setup.hpp"
@@ -95,12 +97,22 @@ TEST(Regions, TemperatureWithoutSpecificHeatIsAnError) {
   }
 }
 
-TEST(Regions, MeshRegionMatchesTheFixtureVolume) {
-  // The fixture's README: a cell-centred lattice at dx = 0.1 (cm) keeps N with N dx^3 = 24.501.
-  const auto ps =
-      particles_of(head(3) + "  - {shape: mesh, path: " + std::string(ARMANDO_FIXTURES) +
-                   "/meshes/cylinder_d2_l8_free.bdf, scale: 0.01, dx: 0.001, material: hg}\n");
-  EXPECT_NEAR(static_cast<double>(ps.n_real) * 1e-9, 24.501e-6, 0.0005e-6);
+// The mesh gmsh wrote at build time (tests/meshes.cmake), or a skip that says why not.
+std::string built_mesh(const std::string& name) {
+  const auto p = std::filesystem::path(ARMANDO_TEST_MESHES) / (name + ".bdf");
+  return std::filesystem::exists(p) ? p.string() : std::string();
+}
+
+TEST(Regions, MeshRegionFillsTheMeshVolume) {
+  const std::string mesh = built_mesh("cylinder_d2_l8_free");
+  if (mesh.empty()) GTEST_SKIP() << "no test meshes in " << ARMANDO_TEST_MESHES << " (no gmsh)";
+  // A cell-centred lattice at dx = 0.1 (mesh cm, 1 mm here) keeps N with N dx^3 within a
+  // percent of the mesh's volume, which is under the cylinder's 8 pi cm^3.
+  const auto ps = particles_of(head(3) + "  - {shape: mesh, path: " + mesh +
+                               ", scale: 0.01, dx: 0.001, material: hg}\n");
+  const double volume = armando::geometry::mesh_volume(armando::geometry::read_mesh(mesh)) * 1e-6;
+  EXPECT_NEAR(static_cast<double>(ps.n_real) * 1e-9 / volume, 1.0, 0.01);
+  EXPECT_LT(volume, 8 * M_PI * 1e-6);
   for (std::size_t i = 0; i < ps.n_real; ++i) {
     ASSERT_LE(ps.x[0][i] * ps.x[0][i] + ps.x[1][i] * ps.x[1][i], 0.01 * 0.01 * 1.0001);
     ASSERT_GE(ps.x[2][i], 0.0);
@@ -109,12 +121,14 @@ TEST(Regions, MeshRegionMatchesTheFixtureVolume) {
 }
 
 TEST(Regions, ParticleFileRegionReadsWhatSprayWrote) {
+  const std::string cube = built_mesh("unit_cube_free");
+  if (cube.empty()) GTEST_SKIP() << "no test meshes in " << ARMANDO_TEST_MESHES << " (no gmsh)";
   const auto dir = std::filesystem::temp_directory_path() / "armando_regions_file";
   std::filesystem::create_directories(dir);
   const auto h5 = dir / "cube.h5";
-  const auto r = armando::testing::run_command(
-      armando::testing::armando_exe() + " spray " + std::string(ARMANDO_FIXTURES) +
-      "/meshes/unit_cube_free.bdf --dx 0.1 --rho0 13540 --material hg -o " + h5.string());
+  const auto r =
+      armando::testing::run_command(armando::testing::armando_exe() + " spray " + cube +
+                                    " --dx 0.1 --rho0 13540 --material hg -o " + h5.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto ps = particles_of(head(3) + "  - {shape: file, path: " + h5.string() + "}\n");
   EXPECT_EQ(ps.n_real, 1000u);

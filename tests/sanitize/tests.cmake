@@ -17,8 +17,9 @@ if(NOT ARMANDO_SANITIZE)
   target_link_libraries(sanitize_mesh_readers_test PRIVATE GTest::gtest GTest::gtest_main)
   target_compile_definitions(sanitize_mesh_readers_test PRIVATE
     ARMANDO_SOURCE_DIR="${CMAKE_SOURCE_DIR}" ARMANDO_BINARY_DIR="${CMAKE_BINARY_DIR}"
-    ARMANDO_APP="$<TARGET_FILE:armando>" ARMANDO_FIXTURES="${ARMANDO_FIXTURES}"
+    ARMANDO_APP="$<TARGET_FILE:armando>" ARMANDO_TEST_MESHES="${ARMANDO_TEST_MESHES}"
     ARMANDO_PLUGIN_DIR="${ARMANDO_PLUGIN_BUILD_DIR}")
+  add_dependencies(sanitize_mesh_readers_test armando_test_meshes)
   gtest_discover_tests(sanitize_mesh_readers_test TEST_PREFIX "asan." PROPERTIES LABELS unit
     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1" DISCOVERY_TIMEOUT 60)
 endif()

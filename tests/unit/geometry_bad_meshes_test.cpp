@@ -68,9 +68,9 @@ TEST(GeometryBadMeshes, MissingFileAndUnknownExtension) {
 
 // Cut and scrambled copies of real files: the readers either succeed or throw InputError.
 TEST(GeometryBadMeshes, MutatedFilesNeverCrash) {
-  const std::string bdf = geomtest::read_text(geomtest::fixture_dir() / "unit_cube_free.bdf");
-  const std::string small =
-      geomtest::read_text(geomtest::fixture_dir() / "cylinder_d2_l8_small.bdf");
+  GEOMTEST_NEED_BUILT_MESH(cube, "unit_cube_free");
+  const std::string bdf = geomtest::read_text(cube);
+  const std::string small = geomtest::read_text(geomtest::built_mesh("cylinder_d2_l8_small"));
   std::mt19937 rng(12345);
   int errors = 0, accepted = 0;
   auto attempt = [&](const std::string& text, bool msh) {

@@ -35,7 +35,7 @@ SprayRun run_spray(const std::string& args) {
 
 TEST(GeometryCli, SpraysACubeAndWritesTheParticleFile) {
   const auto h5 = geomtest::scratch() / "cube.h5";
-  const auto mesh = geomtest::fixture_dir() / "unit_cube_free.bdf";
+  GEOMTEST_NEED_BUILT_MESH(mesh, "unit_cube_free");
   const SprayRun fine =
       run_spray(quoted(mesh) + " --dx 0.01 --scale 0.1 --rho0 1354 " +
                 "--material mercury --surfaces all -o '" + h5.string() + "' --json");
@@ -73,7 +73,7 @@ TEST(GeometryCli, BadInputExitsWithCode2AndNamesTheLine) {
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("missing_grid.bdf:7: CTETRA 2 names GRID 99"), std::string::npos) << r.err;
   EXPECT_EQ(run_spray("--dx 0.1 -o x.h5").code, 2);
-  const auto cube = geomtest::fixture_dir() / "unit_cube_free.bdf";
+  GEOMTEST_NEED_BUILT_MESH(cube, "unit_cube_free");
   const SprayRun typo = run_spray(quoted(cube) + " --dz 0.1 -o x.h5");
   EXPECT_EQ(typo.code, 2);
   EXPECT_NE(typo.err.find("did you mean '--dx'"), std::string::npos) << typo.err;
@@ -82,7 +82,7 @@ TEST(GeometryCli, BadInputExitsWithCode2AndNamesTheLine) {
 }
 
 TEST(GeometryCli, HumanSummaryWithoutJson) {
-  const auto disc = geomtest::fixture_dir() / "disc_r1_free.bdf";
+  GEOMTEST_NEED_BUILT_MESH(disc, "disc_r1_free");
   const SprayRun r = run_spray(quoted(disc) + " --dx 0.05 --offset node -o '" +
                                (geomtest::scratch() / "disc.h5").string() + "'");
   ASSERT_EQ(r.code, 0) << r.err;

@@ -62,12 +62,16 @@ TEST(GeometryGmsh, PhysicalSurfaceTagsAreKept) {
 TEST(GeometryGmsh, TwoDimensionalDisc) {
   GEOMTEST_NEED_GMSH();
   const auto path = geomtest::scratch() / "disc.msh";
-  const std::string cmd = "gmsh '" + (geomtest::fixture_dir() / "disc_r1.geo").string() +
+  const std::string cmd = "gmsh '" + (geomtest::data_dir() / "disc_r1.geo").string() +
                           "' -2 -v 0 -format msh41 -o '" + path.string() + "' > /dev/null 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   const Mesh m = read_mesh(path);
   EXPECT_EQ(m.dim(), 2);
-  EXPECT_NEAR(mesh_volume(m), 3.121437, 1e-5);
+  // Inscribed polygon: just under pi; and the same mesh as gmsh's Nastran output of the disc.
+  EXPECT_LT(mesh_volume(m), M_PI);
+  EXPECT_GT(mesh_volume(m), 0.98 * M_PI);
+  GEOMTEST_NEED_BUILT_MESH(bdf, "disc_r1_free");
+  EXPECT_NEAR(mesh_volume(m), mesh_volume(read_mesh(bdf)), 1e-5);
 }
 
 }  // namespace

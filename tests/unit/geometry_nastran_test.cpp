@@ -1,5 +1,9 @@
-// Nastran bulk data reader: field formats, numbers, cards, and the gmsh-written fixtures.
+// Nastran bulk data reader: field formats, numbers, cards, and meshes gmsh writes.
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
 
 #include "armando/error.hpp"
 #include "armando/geometry/nastran_reader.hpp"
@@ -8,7 +12,7 @@
 namespace {
 
 using namespace armando::geometry;
-using geomtest::fixture_dir;
+namespace fs = std::filesystem;
 
 constexpr double kTol = 1e-12;
 
@@ -185,53 +189,75 @@ TEST(GeometryNastran, GridsMayFollowTheElementsAndIncludesAreFollowed) {
   EXPECT_THROW(read_nastran(dir / "main.bdf", no_include), armando::InputError);
 }
 
-struct Fixture {
-  const char* file;
-  std::size_t grids, tets, tris;
-  double volume;  // area for the disc
-};
+// Cards whose line starts with `name` (free or small field), counted without the reader.
+std::size_t count_cards(const fs::path& file, const std::string& name) {
+  std::istringstream in(geomtest::read_text(file));
+  std::size_t n = 0;
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind(name, 0) == 0 && line.size() > name.size() &&
+        (line[name.size()] == ',' || line[name.size()] == ' '))
+      ++n;
+  return n;
+}
 
-TEST(GeometryNastran, ReadsTheGmshFixtures) {
-  const Fixture fixtures[] = {{"unit_cube_free.bdf", 141, 390, 0, 1.0},
-                              {"cylinder_d2_l8_free.bdf", 366, 1178, 0, 24.395360064},
-                              {"cylinder_d2_l8_small.bdf", 366, 1178, 0, 24.395360064},
-                              {"disc_r1_free.bdf", 123, 0, 212, 3.121437}};
-  for (const auto& f : fixtures) {
-    const Mesh m = read_nastran(fixture_dir() / f.file);
-    EXPECT_EQ(m.nodes.size(), f.grids) << f.file;
-    EXPECT_EQ(m.tets.size(), f.tets) << f.file;
-    EXPECT_EQ(m.tris.size(), f.tris) << f.file;
-    EXPECT_NEAR(mesh_volume(m), f.volume, 2e-6 * f.volume) << f.file;
-    EXPECT_EQ(m.dim(), f.tets ? 3 : 2);
+// The meshes gmsh wrote at build time (tests/meshes.cmake): every card read, the exact cube
+// volume, and the cylinder and disc below their shapes' volume (a polyhedron inscribed in a
+// convex shape) by less than the coarse mesh's chord error.
+TEST(GeometryNastran, ReadsWhatGmshWrites) {
+  GEOMTEST_NEED_BUILT_MESH(cube, "unit_cube_free");
+  const auto cylinder = geomtest::built_mesh("cylinder_d2_l8_free");
+  const auto small = geomtest::built_mesh("cylinder_d2_l8_small");
+  const auto disc = geomtest::built_mesh("disc_r1_free");
+  const struct {
+    fs::path file;
+    int dim;
+    double lo, hi;  // bounds on the volume (area for the disc)
+  } meshes[] = {{cube, 3, 1 - 1e-9, 1 + 1e-9},
+                {cylinder, 3, 0.95 * 8 * M_PI, 8 * M_PI},
+                {small, 3, 0.95 * 8 * M_PI, 8 * M_PI},
+                {disc, 2, 0.98 * M_PI, M_PI}};
+  for (const auto& f : meshes) {
+    const Mesh m = read_nastran(f.file);
+    EXPECT_EQ(m.nodes.size(), count_cards(f.file, "GRID")) << f.file;
+    EXPECT_EQ(m.tets.size(), count_cards(f.file, "CTETRA")) << f.file;
+    EXPECT_EQ(m.tris.size(), count_cards(f.file, "CTRIA3")) << f.file;
+    EXPECT_GT(f.dim == 3 ? m.tets.size() : m.tris.size(), 100u) << f.file;
+    EXPECT_GE(mesh_volume(m), f.lo) << f.file;
+    EXPECT_LE(mesh_volume(m), f.hi) << f.file;
+    EXPECT_EQ(m.dim(), f.dim) << f.file;
     EXPECT_TRUE(m.warnings.empty()) << f.file;
   }
 }
 
-TEST(GeometryNastran, SmallAndFreeFixturesAgree) {
-  const Mesh a = read_nastran(fixture_dir() / "cylinder_d2_l8_free.bdf");
-  const Mesh b = read_nastran(fixture_dir() / "cylinder_d2_l8_small.bdf");
+// Small field keeps ~6 significant digits of the same mesh.
+TEST(GeometryNastran, SmallAndFreeFieldAgree) {
+  GEOMTEST_NEED_BUILT_MESH(free_file, "cylinder_d2_l8_free");
+  const Mesh a = read_nastran(free_file);
+  const Mesh b = read_nastran(geomtest::built_mesh("cylinder_d2_l8_small"));
   ASSERT_EQ(a.nodes.size(), b.nodes.size());
   for (std::size_t i = 0; i < a.nodes.size(); ++i)
-    for (int d = 0; d < 3; ++d) EXPECT_NEAR(a.nodes[i][d], b.nodes[i][d], 1e-6);
+    for (int d = 0; d < 3; ++d) EXPECT_NEAR(a.nodes[i][d], b.nodes[i][d], 1e-5);
   EXPECT_EQ(a.tets, b.tets);
+  EXPECT_NEAR(mesh_volume(a), mesh_volume(b), 1e-5 * mesh_volume(a));
 }
 
-TEST(GeometryNastran, GmshLargeFieldAndSecondOrderMatchSmallField) {
+TEST(GeometryNastran, GmshLargeFieldAndSecondOrderMatchFreeField) {
   GEOMTEST_NEED_GMSH();
-  const auto geo = fixture_dir() / "cylinder_d2_l8.geo";
+  GEOMTEST_NEED_BUILT_MESH(free_file, "cylinder_d2_l8_free");
+  const Mesh reference = read_nastran(free_file);
+  const auto geo = geomtest::data_dir() / "cylinder_d2_l8.geo";
   const auto dir = geomtest::scratch();
   for (const auto& [name, args] :
        {std::pair{"large", "-setnumber Mesh.BdfFieldFormat 2"},
-        std::pair{"small", "-setnumber Mesh.BdfFieldFormat 1"},
         std::pair{"order2", "-order 2 -setnumber Mesh.BdfFieldFormat 2"}}) {
     const auto out = dir / (std::string(name) + ".bdf");
     const std::string cmd = "gmsh '" + geo.string() + "' -3 -v 0 -format bdf " + args + " -o '" +
                             out.string() + "' > /dev/null 2>&1";
     ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
     const Mesh m = read_nastran(out);
-    EXPECT_EQ(m.tets.size(), 1178u) << name;
-    // Large field keeps 9 digits, the reference (small field) 6.
-    EXPECT_NEAR(mesh_volume(m), 24.395360064, 1e-5 * 24.4) << name;
+    EXPECT_EQ(m.tets.size(), reference.tets.size()) << name;
+    // The reader keeps a ten-node tetrahedron's corners: the same volume.
+    EXPECT_NEAR(mesh_volume(m), mesh_volume(reference), 1e-5 * mesh_volume(reference)) << name;
   }
 }
 

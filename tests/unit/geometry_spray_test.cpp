@@ -70,20 +70,33 @@ SprayOptions options(double dx, bool surfaces = false) {
   return o;
 }
 
-TEST(GeometrySpray, CylinderFixtureMatchesTheReferenceCounts) {
-  const Mesh m = read_mesh(geomtest::fixture_dir() / "cylinder_d2_l8_free.bdf");
-  // fixtures/README.md: N dx^3 = 24.720 / 24.501 / 24.386 at dx = 0.2 / 0.1 / 0.05.
-  const std::pair<double, double> ref[] = {{0.2, 24.720}, {0.1, 24.501}, {0.05, 24.386}};
-  for (const auto& [dx, volume] : ref) {
+// Lattice points inside the mesh by the brute-force test: strictly inside (`tol` < 0) or with
+// the points on faces (`tol` > 0), so a point on the boundary counts either way.
+std::size_t brute_force_count(const Mesh& mesh, double dx, double tol) {
+  const Lattice lattice = make_lattice(bounding_box(mesh), dx, LatticeOffset::cell, 3);
+  std::size_t n = 0;
+  for (std::uint64_t i = 0; i < lattice.size(); ++i)
+    if (geomtest::inside_brute_force(mesh, lattice.point(i), tol)) ++n;
+  return n;
+}
+
+TEST(GeometrySpray, CylinderCountsMatchABruteForceCount) {
+  GEOMTEST_NEED_BUILT_MESH(file, "cylinder_d2_l8_free");
+  const Mesh m = read_mesh(file);
+  for (const double dx : {0.2, 0.1}) {
     const auto r = spray(m, options(dx));
-    EXPECT_NEAR(static_cast<double>(r.stats.particles) * dx * dx * dx, volume, 5e-4) << dx;
+    EXPECT_GE(r.stats.particles, brute_force_count(m, dx, -1e-9)) << dx;
+    EXPECT_LE(r.stats.particles, brute_force_count(m, dx, 1e-9)) << dx;
+    EXPECT_NEAR(static_cast<double>(r.stats.particles) * dx * dx * dx / mesh_volume(m), 1.0, 0.02)
+        << dx;
   }
   const auto r = spray(m, options(2.0 / 32));  // 32 particles across
   check_fill(m, r, 0.01, 7);
 }
 
 TEST(GeometrySpray, MassDensityAndSmoothingLength) {
-  const Mesh m = read_mesh(geomtest::fixture_dir() / "unit_cube_free.bdf");
+  GEOMTEST_NEED_BUILT_MESH(cube, "unit_cube_free");
+  const Mesh m = read_mesh(cube);
   SprayOptions o = options(0.1, true);
   o.rho0 = 13540;
   o.h_factor = 1.5;
@@ -252,7 +265,8 @@ TEST(GeometrySpray, SurfaceCardsAreOrientedOutward) {
 }
 
 TEST(GeometrySpray, DiscGivesATwoDimensionalSet) {
-  const Mesh m = read_mesh(geomtest::fixture_dir() / "disc_r1_free.bdf");
+  GEOMTEST_NEED_BUILT_MESH(disc, "disc_r1_free");
+  const Mesh m = read_mesh(disc);
   const double dx = 2.0 / 40;
   const auto r = spray(m, options(dx, true));
   EXPECT_EQ(r.particles.dim, 2);
@@ -274,7 +288,8 @@ TEST(GeometrySpray, DiscGivesATwoDimensionalSet) {
 }
 
 TEST(GeometrySpray, LocatorAgreesWithTheLattice) {
-  const Mesh m = read_mesh(geomtest::fixture_dir() / "cylinder_d2_l8_small.bdf");
+  GEOMTEST_NEED_BUILT_MESH(small, "cylinder_d2_l8_small");
+  const Mesh m = read_mesh(small);
   const TetLocator locator(m);
   const auto r = spray(m, options(0.1));
   for (std::size_t i = 0; i < r.stats.particles; i += 5)

@@ -1,5 +1,5 @@
-// Helpers shared by the geometry tests: meshes made by gmsh at test time, a scratch folder,
-// and a brute-force point-in-tetrahedron check that shares no code with the sprayer.
+// Helpers shared by the geometry tests: meshes made by gmsh at build or test time, a scratch
+// folder, and a brute-force point-in-tetrahedron check that shares no code with the sprayer.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -22,7 +22,19 @@ using armando::geometry::Mesh;
 using armando::geometry::Vec3;
 
 inline fs::path data_dir() { return fs::path(ARMANDO_SOURCE_DIR) / "tests/data/meshes"; }
-inline fs::path fixture_dir() { return fs::path(ARMANDO_FIXTURES) / "meshes"; }
+
+// The Nastran meshes tests/meshes.cmake has gmsh write at build time (unit_cube_free,
+// cylinder_d2_l8_free, cylinder_d2_l8_small, disc_r1_free); empty when gmsh was missing.
+inline fs::path built_mesh(const std::string& name) {
+  const fs::path p = fs::path(ARMANDO_TEST_MESHES) / (name + ".bdf");
+  return fs::exists(p) ? p : fs::path();
+}
+
+#define GEOMTEST_NEED_BUILT_MESH(var, name)                                              \
+  const auto var = geomtest::built_mesh(name);                                           \
+  if (var.empty())                                                                       \
+  GTEST_SKIP() << "no " << ARMANDO_TEST_MESHES << "/" << (name) << ".bdf: gmsh was not " \
+               << "found when the tests were configured"
 
 // A folder of this test process's own (ctest runs tests in parallel processes).
 inline fs::path scratch() {
