@@ -5,6 +5,7 @@
 
 #include "armando/case.hpp"
 #include "armando/heating_supply.hpp"
+#include "armando/model_check.hpp"
 #include "armando/plugin_loader.hpp"
 #include "cli.hpp"
 #include "commands.hpp"
@@ -15,7 +16,8 @@ int cmd_check(int argc, char** argv) {
   if (wants_help(argc, argv)) {
     std::printf(
         "usage: armando check CASE.yaml [--set KEY=VALUE ...] [--print]\n"
-        "Validate a case against every model's declared parameters (nothing runs).\n"
+        "Validate a case against every model's declared parameters and construct every\n"
+        "model as a run would (nothing runs, nothing is written).\n"
         "  --print   write the resolved case as YAML with every default filled in\n");
     return exit_ok;
   }
@@ -39,6 +41,7 @@ int cmd_check(int argc, char** argv) {
     }
     if (file.empty()) throw InputError("check: no case file given (armando check CASE.yaml)");
     const Case c = load_case(file, sets, global_registry());
+    construct_models(c, global_registry());
     check_heating_supply(c, global_registry());
     if (print)
       std::fputs(c.resolved_yaml().c_str(), stdout);

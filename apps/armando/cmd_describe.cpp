@@ -1,4 +1,4 @@
-// armando describe CATEGORY/NAME | --all [--markdown]
+// armando describe CATEGORY/NAME | CATEGORY | --all [--markdown] [--plugin LIB.so ...]
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -11,6 +11,10 @@
 namespace armando::app {
 
 namespace {
+
+constexpr const char* kPluginHint =
+    "a plugin's models appear once its library is loaded: --plugin LIB.so, or its folder in "
+    "ARMANDO_PLUGIN_PATH";
 
 std::string default_text(const ParamSpec& s) {
   if (!s.default_value) return "required";
@@ -59,16 +63,22 @@ int cmd_describe(int argc, char** argv) {
     std::printf(
         "usage: armando describe CATEGORY/NAME     the parameters of one model\n"
         "       armando describe CATEGORY          the models of a category\n"
-        "       armando describe --all [--markdown] every model (and the case sections)\n");
+        "       armando describe --all [--markdown] every model (and the case sections)\n"
+        "  --plugin LIB.so   load a plugin library first (repeatable); folders in\n"
+        "                    ARMANDO_PLUGIN_PATH (':'-separated) are loaded too\n");
     return argc < 2 ? exit_bad_input : exit_ok;
   }
   return guarded([&]() -> int {
     Registry& reg = global_registry();
+    PluginLoader extra(reg);
     bool all = false, md = false;
     std::string what;
     for (int i = 1; i < argc; ++i) {
       const std::string a = argv[i];
-      if (a == "--all")
+      if (a == "--plugin") {
+        if (i + 1 >= argc) throw InputError("describe: --plugin needs a library path");
+        extra.load_library(argv[++i]);
+      } else if (a == "--all")
         all = true;
       else if (a == "--markdown")
         md = true;
@@ -115,8 +125,10 @@ int cmd_describe(int argc, char** argv) {
         if (!near.empty()) msg += "; did you mean '" + near + "'?";
         throw InputError(msg + " categories: " + join(Registry::categories()));
       }
-      for (const auto& n : reg.names(what))
-        std::printf("%s/%s  %s\n", what.c_str(), n.c_str(), reg.find(what, n).doc.c_str());
+      const auto names = reg.names(what);
+      if (names.empty()) std::printf("no %s model is loaded; %s\n", what.c_str(), kPluginHint);
+      for (const auto& n : names)
+        std::printf("%-28s %s\n", (what + "/" + n).c_str(), reg.find(what, n).doc.c_str());
       return exit_ok;
     }
     const std::string cat = what.substr(0, slash), name = what.substr(slash + 1);
@@ -127,6 +139,13 @@ int cmd_describe(int argc, char** argv) {
       const std::string near = nearest_match(cat, Registry::categories());
       if (!near.empty()) msg += "; did you mean '" + near + "'?";
       throw InputError(msg + " categories: " + join(Registry::categories()));
+    }
+    if (!reg.has(cat, name)) {
+      try {
+        reg.find(cat, name);
+      } catch (const InputError& e) {
+        throw InputError(std::string(e.what()) + "; " + kPluginHint);
+      }
     }
     const auto& e = reg.find(cat, name);
     show(cat + "/" + name, e.doc, e.params);

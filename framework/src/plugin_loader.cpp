@@ -78,8 +78,10 @@ void PluginLoader::load_folder(const fs::path& dir) {
 void PluginLoader::load_library(const fs::path& file) {
   std::error_code ec;
   if (!fs::exists(file, ec)) throw InputError("plugin library " + file.string() + " not found");
+  // The real path: a library named twice (through a link, a case's `plugins:` and
+  // ARMANDO_PLUGIN_PATH, ...) registers its models once.
   const fs::path canon = fs::canonical(file, ec);
-  if (std::find(loaded_.begin(), loaded_.end(), canon) != loaded_.end()) return;
+  if (registry_.has_library(canon)) return;
 
   void* handle = dlopen(canon.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!handle) {
@@ -112,6 +114,7 @@ void PluginLoader::load_library(const fs::path& file) {
     throw;
   }
   registry_.set_current_library("(built in)");
+  registry_.add_library(canon);
   loaded_.push_back(canon);
   // The handle stays open for the life of the process: models' code lives in it.
 }

@@ -2,7 +2,7 @@
 #include <numbers>
 
 #include "armando/kernel.hpp"
-#include "kernel_dimension.hpp"
+#include "armando/kernel_dimension.hpp"
 
 namespace armando {
 namespace {

@@ -1,6 +1,7 @@
 # An EOS plugin built outside the armando tree, against an installed (or built) armando:
-#   cmake -S . -B build -Darmando_DIR=<armando build or install>/lib/cmake/armando
-#   cmake --build build
+#   cmake -S . -B build -Darmando_DIR=<armando checkout>/build            (a build tree)
+#   cmake -S . -B build -Darmando_DIR=<install prefix>/lib/cmake/armando  (an installation)
+#   cmake --build build                  (Release flags unless CMAKE_BUILD_TYPE says otherwise)
 # then name build/libtait_eos.so in a case's `plugins:` list, or put its folder in
 # ARMANDO_PLUGIN_PATH, and select `eos: tait`.
 cmake_minimum_required(VERSION 3.25)

@@ -84,9 +84,19 @@ class Registry {
   // Set by the loader while a library registers, so entries know their origin.
   void set_current_library(std::string lib) { current_library_ = std::move(lib); }
 
+  // The libraries (real paths) whose models are registered here, so that each is loaded
+  // once whichever route names it (`plugins:`, a default folder, ARMANDO_PLUGIN_PATH).
+  bool has_library(const std::filesystem::path& real_path) const {
+    for (const auto& l : libraries_)
+      if (l == real_path) return true;
+    return false;
+  }
+  void add_library(std::filesystem::path real_path) { libraries_.push_back(std::move(real_path)); }
+
  private:
   std::map<std::string, std::map<std::string, Entry>> entries_;
   std::string current_library_ = "(built in)";
+  std::vector<std::filesystem::path> libraries_;
 };
 
 namespace detail {
