@@ -14,6 +14,7 @@
 #include "armando/heating_supply.hpp"
 #include "armando/io/atomic_file.hpp"
 #include "armando/io/checkpoint.hpp"
+#include "armando/io/snapshot_restart.hpp"
 #include "armando/pair_sum.hpp"
 #include "armando/setup.hpp"
 #include "armando/temperature.hpp"
@@ -100,7 +101,19 @@ Simulation::Simulation(const Case& c, Registry& reg, const RunOptions& opt) : ca
   dt_ = tp.real("dt");
   checkpoint_every_ = c.output.integer("checkpoint_every");
 
-  if (!opt.restart.empty()) {
+  if (!opt.restart.empty() && is_snapshot_file(opt.restart)) {
+    SnapshotRestart r = read_restart_snapshot(opt.restart, c.material_names());
+    ps_ = std::move(r.particles);
+    if (ps_.dim != c.dim)
+      throw InputError("snapshot " + opt.restart.string() + " is " + std::to_string(ps_.dim) +
+                       "D but the case is " + std::to_string(c.dim) + "D");
+    step_ = r.step;
+    time_ = r.time;  // first_step_ stays true: the integrator starts afresh from this state
+    spdlog::warn(
+        "restarting from snapshot {} at step {}, t = {:.6g} s: not bit for bit (a snapshot "
+        "lacks the integrator's half-step state; checkpoints restart exactly)",
+        opt.restart.string(), step_, time_);
+  } else if (!opt.restart.empty()) {
     CheckpointState st;
     ps_ = read_checkpoint(opt.restart, st);
     if (ps_.dim != c.dim)
@@ -529,16 +542,20 @@ RunSummary Simulation::run() {
       }
     }
     if (g_stop) {
-      spdlog::warn("stop requested: writing a checkpoint at step {}", step_);
+      spdlog::warn(write_ckpt ? "stop requested: writing a checkpoint at step {}"
+                              : "stop requested at step {} (checkpoints are off)",
+                   step_);
       break;
     }
   }
   write_outputs(true);
   for (auto& w : writers_) w.writer->close();
+  fs::path final_checkpoint;
   if (write_ckpt) {
     char name[64];
     std::snprintf(name, sizeof name, "checkpoint_%06ld.h5", step_);
-    write_checkpoint(out_dir_ / name);
+    final_checkpoint = out_dir_ / name;
+    write_checkpoint(final_checkpoint);
   }
 
   RunSummary s;
@@ -564,7 +581,11 @@ RunSummary Simulation::run() {
   s.phases = phases_;
   if (g_stop)
     throw RunError("stopped by signal at step " + std::to_string(step_) +
-                   " (checkpoint written; continue with --restart)");
+                   (final_checkpoint.empty()
+                        ? "; no checkpoint written (output.checkpoint is false)"
+                        : "; checkpoint " + final_checkpoint.string() +
+                              " written (continue with --restart " + final_checkpoint.string() +
+                              ")"));
   return s;
 }
 
