@@ -542,9 +542,10 @@ RunSummary Simulation::run() {
       }
     }
     if (g_stop) {
-      spdlog::warn(write_ckpt ? "stop requested: writing a checkpoint at step {}"
-                              : "stop requested at step {} (checkpoints are off)",
-                   step_);
+      if (write_ckpt)
+        spdlog::warn("stop requested: writing a checkpoint at step {}", step_);
+      else
+        spdlog::warn("stop requested at step {} (checkpoints are off)", step_);
       break;
     }
   }

@@ -214,7 +214,9 @@ TEST(OutOfTreePlugin, WendlandKernelExampleIsNormalisedAndRuns) {
     ASSERT_TRUE(k->shape_batch(qs, w, gq, 3));
     for (int i = 0; i < 3; ++i) {
       EXPECT_NEAR(w[i], k->w(qs[i]), 1e-15);
-      if (qs[i] > 0) EXPECT_NEAR(gq[i], k->dw(qs[i]) / qs[i], 1e-14);
+      if (qs[i] > 0) {
+        EXPECT_NEAR(gq[i], k->dw(qs[i]) / qs[i], 1e-14);
+      }
     }
   }
   armando::ModelContext one;
