@@ -135,7 +135,8 @@ output:
 // The same library named by a case's `plugins:` (here through a symbolic link) and found in
 // ARMANDO_PLUGIN_PATH is one library: loaded once, not a duplicate-name error.
 TEST(OutOfTreePlugin, OneLibraryByTwoRoutesLoadsOnce) {
-  const fs::path lib = build_example("tait_eos");
+  // A build folder of its own: ctest runs the tests of this file in parallel processes.
+  const fs::path lib = build_example("tait_eos_twice");
   ASSERT_TRUE(fs::exists(lib)) << lib;
   const fs::path dir = fs::temp_directory_path() / "armando_oot_twice";
   fs::remove_all(dir);
