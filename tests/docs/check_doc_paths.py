@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """The user documentation names only what a clone has: no path outside the repository, and
-every file path it quotes in backticks exists (relative to the repository or to the document).
+every file path it quotes in backticks exists (relative to the repository, to the document or
+to a subfolder of the document's).
 Paths of outputs (out/, build/, report/, /tmp) and patterns (<...>, *, {...}) are not files."""
 import pathlib
 import re
@@ -26,7 +27,9 @@ def main(root: pathlib.Path) -> int:
             for p in PATH.findall(line):
                 if p.startswith(GENERATED) or any(c in p for c in "<>*{}"):
                     continue
-                if not ((root / p).exists() or (doc.parent / p).exists()):
+                # Relative to the repository, the document, or a section's subfolder of it.
+                if not ((root / p).exists() or (doc.parent / p).exists()
+                        or any(doc.parent.rglob(p))):
                     problems.append(f"{name}:{n}: '{p}' is not in the repository")
     for p in problems:
         print(p, file=sys.stderr)
