@@ -196,7 +196,7 @@ TEST(OutOfTreePlugin, WendlandKernelExampleIsNormalisedAndRuns) {
   for (int dim : {2, 3}) {
     armando::ModelContext ctx;
     ctx.dim = dim;
-    const auto k = reg.create<armando::Kernel>("wendland_c2", armando::Params{}, ctx);
+    const auto k = reg.create<armando::Kernel>("wendland_c2_example", armando::Params{}, ctx);
     ASSERT_EQ(k->support(), 2.0);
     const int n = 200000;
     const double dq = 2.0 / n;
@@ -223,7 +223,7 @@ TEST(OutOfTreePlugin, WendlandKernelExampleIsNormalisedAndRuns) {
   armando::ModelContext one;
   one.dim = 1;
   const std::string msg =
-      error_of([&] { reg.create<armando::Kernel>("wendland_c2", armando::Params{}, one); });
+      error_of([&] { reg.create<armando::Kernel>("wendland_c2_example", armando::Params{}, one); });
   EXPECT_NE(msg.find("dimension 1 is not supported (2 or 3)"), std::string::npos) << msg;
 
   const fs::path run_dir = fs::temp_directory_path() / "armando_oot_kernel";
@@ -231,7 +231,7 @@ TEST(OutOfTreePlugin, WendlandKernelExampleIsNormalisedAndRuns) {
   const fs::path case_file = write_text(run_dir / "wendland.yaml", R"(
 dimension: 2
 plugins: [)" + lib.string() + R"(]
-kernel: wendland_c2
+kernel: wendland_c2_example
 time: {dt: 1.0e-6, steps: 5}
 materials:
   gas: {eos: ideal_gas, gamma: 1.4}

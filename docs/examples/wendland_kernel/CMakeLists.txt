@@ -3,7 +3,7 @@
 #   cmake -S . -B build -Darmando_DIR=<install prefix>/lib/cmake/armando  (an installation)
 #   cmake --build build                  (Release flags unless CMAKE_BUILD_TYPE says otherwise)
 # then name build/libwendland_kernel.so in a case's `plugins:` list, or put its folder in
-# ARMANDO_PLUGIN_PATH, and select `kernel: wendland_c2`.
+# ARMANDO_PLUGIN_PATH, and select `kernel: wendland_c2_example`.
 cmake_minimum_required(VERSION 3.25)
 project(wendland_kernel LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)

@@ -16,7 +16,7 @@ class WendlandC2Kernel final : public armando::Kernel {
   static std::vector<armando::ParamSpec> parameters() { return {}; }
 
   WendlandC2Kernel(const armando::Params&, const armando::ModelContext& ctx)
-      : Kernel(armando::kernels::checked_dimension(ctx, "wendland_c2", 2, 3)),
+      : Kernel(armando::kernels::checked_dimension(ctx, "wendland_c2_example", 2, 3)),
         alpha_(dim() == 2 ? 7.0 / (4.0 * std::numbers::pi) : 21.0 / (16.0 * std::numbers::pi)) {}
 
   double support() const override { return 2.0; }
@@ -51,6 +51,6 @@ class WendlandC2Kernel final : public armando::Kernel {
 
 }  // namespace mylab
 
-ARMANDO_REGISTER(mylab::WendlandC2Kernel, "wendland_c2",
+ARMANDO_REGISTER(mylab::WendlandC2Kernel, "wendland_c2_example",
                  "Wendland C2 kernel (out-of-tree example), support 2h, 2D and 3D")
 ARMANDO_PLUGIN_LIBRARY()
