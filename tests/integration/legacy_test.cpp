@@ -174,8 +174,13 @@ TEST_F(Legacy, ParticlesKeepEveryNumberAndTheWallNormals) {
   // V_PART 1 becomes boundary/repulsive on the points when the build has it (no mass
   // needed), else fixed wall particles, which weigh in the pair sums and need a mass.
   const std::string yaml = read_text(root_ / "new" / "case.yaml");
-  if (yaml.find("type: repulsive, shape: points") == std::string::npos)
+  if (yaml.find("type: repulsive, shape: points") == std::string::npos) {
     EXPECT_GT(walls.m[0], 0.0) << "mass-0 virtual particles get the mean fluid mass";
+  } else {
+    EXPECT_EQ(walls.m[0], 0.0) << "wall points are geometry: their mass is kept as read";
+    EXPECT_EQ(yaml.find("path: walls.h5, kind: wall"), std::string::npos)
+        << "wall points are not particles of the run";
+  }
 }
 
 TEST_F(Legacy, ToleratesOldFormAndReportsIt) {
