@@ -349,6 +349,10 @@ Imported import_folder(const fs::path& dir, const Registry& reg, const std::stri
     y += line(
         "  - {type: artificial_heat, g1: " + num(book_heat_g1) + ", g2: " + num(book_heat_g2) + "}",
         said(in, "ART_HEAT") + "; the book's g1, g2");
+  if (flag(in, "ART_HEAT"))
+    as.push_back(
+        "ART_HEAT 1: artificial heat between approaching pairs, as the 2008 report and "
+        "Noh (1978) have it; the Liu & Liu code heated every pair (pairs: all)");
   if (flag(in, "GRAVITY"))
     y += line("  - {type: gravity}", said(in, "GRAVITY") + "; -9.81 m/s^2 along the last axis");
   if (flag(in, "AVG_VEL"))
