@@ -21,6 +21,7 @@ inline ModelContext context_for(const Case& c, const ModelChoice& m, const Regis
   ctx.owner = m.path;
   ctx.registry = &reg;
   ctx.materials = c.material_names();
+  for (const auto& mat : c.materials) ctx.specific_heats.push_back(mat.props.real("specific_heat"));
   return ctx;
 }
 

@@ -247,7 +247,7 @@ void Simulation::evaluate(double t, double dt) {
   {
     auto& q = ps_.field("heating_power").data;
     std::fill(q.begin(), q.end(), 0.0);
-    for (const auto& s : sources_) s->add_power(ps_, t, std::span<double>(q.data(), n_real));
+    for (const auto& s : sources_) s->add_power(ps_, t, dt, std::span<double>(q.data(), n_real));
   }
   phases_.sources += seconds_since(t0);
 
@@ -424,6 +424,7 @@ void Simulation::advance() {
   // checkpoints), so a restart takes exactly the step the uninterrupted run takes.
   if (!have_next_dt_) next_dt_ = choose_dt();
   dt_ = next_dt_;
+  for (auto& s : sources_) s->begin_step(ps_, step_);
   const PhaseTimes before = phases_;
   t0 = Clock::now();
   integrator_->step(*this, time_, dt_, first_step_);

@@ -20,7 +20,9 @@ class TestPowerSource final : public armando::Source {
       : q_(p.real("q")), t0_(p.real("t_start")), t1_(p.real("t_end")), heats_(p.boolean("heats")) {}
 
   bool adds_heating_power() const override { return heats_; }
-  void add_power(const armando::ParticleSet& ps, double t, std::span<double> q) const override {
+  // The power at t, not the window's mean (dt unused): enough for a step-wise window test.
+  void add_power(const armando::ParticleSet& ps, double t, double,
+                 std::span<double> q) const override {
     if (!heats_ || t < t0_ || t >= t1_) return;
     for (std::size_t i = 0; i < ps.n_real; ++i) q[i] += q_;
   }

@@ -79,3 +79,13 @@ set_tests_properties(validation_report PROPERTIES
   # without pulling it into a quick run): a half-finished run would be read as a failure.
   DEPENDS "validation_sedov2d_run;validation_sedov2d_compare"
   ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg")
+
+# Thermal shock from a FLUKA binning (configs/thermal_shock_fluka_1d.yaml): 1000 particles,
+# 500 steps, about a second.
+armando_validation_case(thermal_shock_fluka thermal_shock_fluka_1d.yaml validation-quick
+  ${_val}/thermal_shock_fluka/compare_thermal_shock_fluka.py
+  "${_valout}/thermal_shock_fluka/thermal_shock_fluka_000050.csv"
+  "${_valout}/thermal_shock_fluka/thermal_shock_fluka_000500.csv"
+  --t-early 1e-6 --t-late 1e-5 --t-deposit 1e-7 --de 100 --a 0.01 --h 1.3e-4 --tolerance 0.05
+  --plot "${_valout}/thermal_shock_fluka/thermal_shock_fluka.png"
+  --json "${_valout}/thermal_shock_fluka/thermal_shock_fluka.json" --case thermal_shock_fluka)

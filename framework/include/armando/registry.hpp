@@ -30,6 +30,7 @@ struct ModelContext {
   std::string owner;               // config path of the model, e.g. "materials.mercury"
   const class Registry* registry = nullptr;
   std::vector<std::string> materials;  // the case's material names, in index order (may be empty)
+  std::vector<double> specific_heats;  // their specific heats [J/(kg K)], 0 where unknown
 };
 
 class Registry {
