@@ -2,6 +2,7 @@
 // header with STATISTICS and errors), the usbrea text, Cartesian and R-Phi-Z / R-Z, several
 // binnings, byte order; every malformed-file rule with its message; the interpolation.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
