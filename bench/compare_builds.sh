@@ -18,7 +18,7 @@ run() {  # build label threads case [--set ...]
   local build=$1 label=$2 threads=$3 case=$4
   shift 4
   OMP_NUM_THREADS=$threads "$build/bin/armando" run "$here/$case" --steps 10 --quiet \
-    --output "$tmp/out" --summary-json "$tmp/s.json" "$@" >/dev/null
+    --output "$tmp/out" --overwrite --summary-json "$tmp/s.json" "$@" >/dev/null
   python3 - "$tmp/s.json" "$label" "$threads" <<'PY' | tee -a "$log"
 import json, sys
 d = json.load(open(sys.argv[1]))

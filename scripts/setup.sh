@@ -50,7 +50,7 @@ cmake --build build -j "$(nproc)"
 
 if ((run_default)); then
   rm -rf out/sod
-  build/bin/armando run configs/sod.yaml --output out/sod
+  build/bin/armando run configs/sod.yaml --output out/sod --overwrite
   /usr/bin/python3 validation/sod/compare_sod.py out/sod/sod_000040.csv --t 0.2 \
     --plot out/sod/sod_vs_exact.png --json out/sod/sod_vs_exact.json || true
   echo "default case: output in out/sod (comparison plot out/sod/sod_vs_exact.png)"

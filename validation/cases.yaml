@@ -10,7 +10,7 @@ cases:
       particles), rho 1 / 0.25, p 1 / 0.1795, gamma 1.4, dt 0.005, 40 steps (t = 0.2),
       signal-velocity viscosity; exact Riemann solution (Toro ch. 4).
     config: configs/sod.yaml
-    run: ["{armando}", "run", "{config}", "--output", "{out}"]
+    run: ["{armando}", "run", "{config}", "--output", "{out}", "--overwrite"]
     snapshot: "*_000040.csv"        # step 40 = t 0.2, whatever the case is called
     compare: validation/sod/compare_sod.py
     args: ["{csv}", "--t", "0.2", "--max-mean-rho-error", "1.2e-2",
@@ -21,7 +21,7 @@ cases:
       Cylindrical Sedov-Taylor blast: E = 1 per unit depth in a uniform gas rho0 = 1,
       gamma 1.4, t = 0.1 (R = 0.3175); shock radius within 5 %.
     config: configs/sedov_2d.yaml
-    run: ["{armando}", "run", "{config}", "--output", "{out}"]
+    run: ["{armando}", "run", "{config}", "--output", "{out}", "--overwrite"]
     snapshot: "*.csv"               # the last snapshot (t = 0.1)
     compare: validation/sedov/compare_sedov.py
     args: ["{csv}", "--t", "0.1", "--E", "1.0", "--rho0", "1.0", "--gamma", "1.4", "--dim", "2",

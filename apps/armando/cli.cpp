@@ -1,6 +1,5 @@
 #include "cli.hpp"
 
-#include <spdlog/sinks/basic_file_sink.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 #include <yaml-cpp/yaml.h>
@@ -10,6 +9,7 @@
 #include <new>
 
 #include "armando/error.hpp"
+#include "armando/run_log.hpp"
 
 namespace armando::app {
 
@@ -17,6 +17,15 @@ int bad_input(const std::string& msg) {
   std::fprintf(stderr, "armando: error: %s\n", msg.c_str());
   return exit_bad_input;
 }
+
+namespace {
+// The terminal and the run's log (when one is open) both get the reason.
+int run_failed(const std::string& msg) {
+  log_to_file_only("error", msg);
+  std::fprintf(stderr, "armando: %s\n", msg.c_str());
+  return exit_run_failed;
+}
+}  // namespace
 
 bool wants_help(int argc, char** argv) {
   for (int i = 1; i < argc; ++i)
@@ -32,15 +41,11 @@ int guarded(const std::function<int()>& body) {
   } catch (const YAML::Exception& e) {
     return bad_input(std::string("YAML: ") + e.what());
   } catch (const RunError& e) {
-    spdlog::default_logger()->flush();
-    std::fprintf(stderr, "armando: error: %s\n", e.what());
-    return exit_run_failed;
+    return run_failed(std::string("error: ") + e.what());
   } catch (const std::bad_alloc&) {
-    std::fprintf(stderr, "armando: error: out of memory\n");
-    return exit_run_failed;
+    return run_failed("error: out of memory");
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "armando: internal error: %s\n", e.what());
-    return exit_run_failed;
+    return run_failed(std::string("internal error: ") + e.what());
   }
 }
 
@@ -63,21 +68,13 @@ std::string json_string(const std::string& s) {
   return o + "\"";
 }
 
-void setup_logging(bool quiet, const std::string& log_file) {
-  std::vector<spdlog::sink_ptr> sinks;
+void setup_logging(bool quiet) {
   auto console = std::make_shared<spdlog::sinks::stderr_color_sink_mt>();
   console->set_level(quiet ? spdlog::level::warn : spdlog::level::info);
   console->set_pattern("%^[%l]%$ %v");
-  sinks.push_back(console);
-  if (!log_file.empty()) {
-    auto file = std::make_shared<spdlog::sinks::basic_file_sink_mt>(log_file, true);
-    file->set_level(spdlog::level::debug);
-    file->set_pattern("[%Y-%m-%d %H:%M:%S.%e] [%l] %v");
-    sinks.push_back(file);
-  }
-  auto logger = std::make_shared<spdlog::logger>("armando", sinks.begin(), sinks.end());
+  auto logger = std::make_shared<spdlog::logger>("armando", console);
   logger->set_level(spdlog::level::debug);
-  logger->flush_on(spdlog::level::warn);
+  logger->flush_on(spdlog::level::debug);
   spdlog::set_default_logger(logger);
 }
 

@@ -25,7 +25,7 @@ int guarded(const std::function<int()>& body);
 // A JSON string literal: quotes, backslashes and control characters escaped.
 std::string json_string(const std::string& s);
 
-// Set up console logging (and optionally a log file).
-void setup_logging(bool quiet, const std::string& log_file = "");
+// Console logging; the run adds its log file with open_run_log (armando/run_log.hpp).
+void setup_logging(bool quiet);
 
 }  // namespace armando::app

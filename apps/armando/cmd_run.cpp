@@ -12,6 +12,7 @@
 #include "armando/case.hpp"
 #include "armando/io/atomic_file.hpp"
 #include "armando/plugin_loader.hpp"
+#include "armando/run_log.hpp"
 #include "armando/simulation.hpp"
 #include "cli.hpp"
 #include "commands.hpp"
@@ -29,6 +30,7 @@ void run_usage() {
       "                        e.g. --set time.dt=1e-7 --set terms.1.alpha=0.5 (repeatable)\n"
       "  --restart FILE.h5     continue from a checkpoint written by an earlier run\n"
       "  --summary-json FILE   write the run summary (speed, phases, memory) as JSON\n"
+      "  --overwrite           clear the outputs of an earlier run in the output folder first\n"
       "  --quiet               warnings and errors only\n"
       "SIGINT/SIGTERM finish the current step, write a checkpoint and stop (exit 1).\n");
 }
@@ -46,7 +48,7 @@ int cmd_run(int argc, char** argv) {
     std::string case_file, output, summary, restart;
     std::vector<std::string> sets;
     long steps = -1;
-    bool quiet = false;
+    bool quiet = false, overwrite = false;
     for (int i = 1; i < argc; ++i) {
       const std::string a = argv[i];
       auto value = [&](const char* opt) -> std::string {
@@ -74,6 +76,8 @@ int cmd_run(int argc, char** argv) {
         restart = value("--restart");
       else if (a == "--quiet" || a == "-q")
         quiet = true;
+      else if (a == "--overwrite")
+        overwrite = true;
       else if (!a.empty() && a[0] == '-')
         throw InputError("run: unknown option '" + a + "' (see armando run --help)");
       else if (case_file.empty())
@@ -91,8 +95,12 @@ int cmd_run(int argc, char** argv) {
     opt.max_steps = steps;
     opt.restart = restart;
     opt.quiet = quiet;
+    opt.overwrite = overwrite;
+    // Past a file-size limit a write fails with EFBIG (named in the error) instead of
+    // killing the process.
+    std::signal(SIGXFSZ, SIG_IGN);
     Simulation sim(c, reg, opt);
-    setup_logging(quiet, (sim.output_dir() / c.output.string("log_file")).string());
+    open_run_log(sim.output_dir() / c.output.string("log_file"), !restart.empty());
     spdlog::info("armando {}: case '{}' ({}D), {} particles, output in {}", version, c.name, c.dim,
                  sim.particles().n_real, sim.output_dir().string());
     std::signal(SIGINT, on_signal);
@@ -113,6 +121,7 @@ int cmd_run(int argc, char** argv) {
                    c.dim == 3   ? ""
                    : c.dim == 2 ? " per m of depth"
                                 : " per m^2 of section");
+    check_run_log();
     if (!summary.empty()) write_file_atomic(summary, s.to_json());
     std::printf("output written to %s\n", sim.output_dir().string().c_str());
     return exit_ok;

@@ -15,7 +15,10 @@
 #include "armando/io/atomic_file.hpp"
 #include "armando/io/checkpoint.hpp"
 #include "armando/io/snapshot_restart.hpp"
+#include "armando/io/output_folder.hpp"
 #include "armando/pair_sum.hpp"
+#include "armando/parallel_errors.hpp"
+#include "armando/run_log.hpp"
 #include "armando/setup.hpp"
 #include "armando/temperature.hpp"
 #include "build_model.hpp"
@@ -52,15 +55,18 @@ struct alignas(64) Scratch {
 template <class Visit>
 void for_each_block(const NeighbourSearch& nnps, const ParticleSet& ps, const KernelTable& kt,
                     std::vector<Scratch>& scratch, std::size_t n, Visit&& visit) {
+  ParallelErrors errors;
 #pragma omp parallel
   {
     Scratch& s = scratch[static_cast<std::size_t>(omp_get_thread_num())];
 #pragma omp for schedule(dynamic, 64)
-    for (std::size_t i = 0; i < n; ++i) {
-      nnps.neighbours(ps, kt, i, s.query, s.block);
-      visit(i, s.block, s);
-    }
+    for (std::size_t i = 0; i < n; ++i)
+      errors.capture(i, [&] {
+        nnps.neighbours(ps, kt, i, s.query, s.block);
+        visit(i, s.block, s);
+      });
   }
+  rethrow_naming_particle(errors);
 }
 
 }  // namespace
@@ -95,7 +101,15 @@ Simulation::Simulation(const Case& c, Registry& reg, const RunOptions& opt) : ca
     out_dir_ = c.output.string("dir");
   else
     out_dir_ = fs::path("out") / c.name;
-  check_writable_dir(out_dir_);
+  {
+    OutputFolderRequest req;
+    req.dir = out_dir_;
+    req.case_name = c.name;
+    req.log_file = c.output.string("log_file");
+    req.restart = opt.restart;
+    req.overwrite = opt.overwrite;
+    folder_ = std::make_unique<OutputFolder>(req);
+  }
 
   const Params& tp = c.time;
   dt_ = tp.real("dt");
@@ -233,12 +247,15 @@ void Simulation::evaluate(double t, double dt) {
     const auto& idx = by_material_[mi];
     const std::size_t chunk = 4096;
     const std::size_t nchunks = (idx.size() + chunk - 1) / chunk;
+    ParallelErrors errors;
 #pragma omp parallel for schedule(static)
-    for (std::size_t k = 0; k < nchunks; ++k) {
-      const std::size_t b = k * chunk, e = std::min(idx.size(), b + chunk);
-      eos_[mi]->compute(std::span<const Index>(idx.data() + b, e - b), ps_.rho.data(), ps_.e.data(),
-                        ps_.p.data(), ps_.c.data());
-    }
+    for (std::size_t k = 0; k < nchunks; ++k)
+      errors.capture(k, [&] {
+        const std::size_t b = k * chunk, e = std::min(idx.size(), b + chunk);
+        eos_[mi]->compute(std::span<const Index>(idx.data() + b, e - b), ps_.rho.data(),
+                          ps_.e.data(), ps_.p.data(), ps_.c.data());
+      });
+    errors.rethrow();  // an EOS names its particle (ParticleError)
   }
   phases_.eos += seconds_since(t0);
 
@@ -383,20 +400,19 @@ void Simulation::check_state() const {
                                  ps_.v[2][i] * ps_.v[2][i]);
       if (v * dt_ > table_.support() * ps_.h[i]) {
         std::ostringstream o;
-        o << "step " << step_ << " (t = " << time_ << " s): CFL violation: particle " << ps_.id[i]
-          << " moves " << v * dt_ << " m in one step (|v| = " << v << " m/s, dt = " << dt_
-          << " s), beyond its kernel support " << table_.support() * ps_.h[i]
+        o << "CFL violation: the particle moves " << v * dt_ << " m in one step (|v| = " << v
+          << " m/s, dt = " << dt_ << " s), beyond its kernel support "
+          << table_.support() * ps_.h[i]
           << " m; reduce time.dt (or set time.dt: 0 for the CFL rule)";
-        throw RunError(o.str());
+        throw ParticleError(i, "v", o.str());
       }
     }
     if (bad) {
       std::ostringstream o;
-      o << "step " << step_ << " (t = " << time_ << " s): particle " << ps_.id[i] << " has " << bad
-        << " = " << val
+      o << bad << " = " << val
         << (std::string(bad) == "rho" && std::isfinite(val) ? " (density must stay positive)" : "")
         << "; the run is unstable — try a smaller time.dt (CFL) or more artificial viscosity";
-      throw RunError(o.str());
+      throw ParticleError(i, bad, o.str());
     }
   }
 }
@@ -410,7 +426,74 @@ void Simulation::maybe_reorder() {
   force_rebuild_ = true;
 }
 
+// The state a checkpoint holds, as it was when the step being taken began.
+struct Simulation::StepStart {
+  ParticleSet ps;
+  std::array<std::vector<double>, 3> a;
+  long step = 0;
+  double time = 0, dt = 0, next_dt = 0;
+  bool first_step = true, have_next_dt = false;
+};
+
+void Simulation::save_step_start() {
+  if (!step_start_) step_start_ = std::make_unique<StepStart>();
+  StepStart& s = *step_start_;
+  s.ps = ps_;  // assignment keeps the copy's storage: no allocation from step to step
+  s.ps.clear_ghosts();
+  s.a = rates_.a;
+  s.step = step_;
+  s.time = time_;
+  s.dt = dt_;
+  s.next_dt = next_dt_;
+  s.first_step = first_step_;
+  s.have_next_dt = have_next_dt_;
+}
+
+void Simulation::fail_step(const RunError& e, long failing_step) {
+  StepStart& s = *step_start_;
+  std::ostringstream o;
+  o.precision(10);
+  o << "step " << failing_step << " (t = " << s.time << " s): ";
+  if (const auto* pe = dynamic_cast<const ParticleError*>(&e)) {
+    if (pe->index() < ps_.size()) {
+      o << (pe->index() >= ps_.n_real ? "ghost of particle " : "particle ") << ps_.id[pe->index()];
+      if (!pe->field().empty()) o << ", field " << pe->field();
+      o << ": ";
+    }
+  }
+  o << e.what();
+  // Back to the state before the failing step, for a checkpoint that reproduces the failure.
+  ps_ = std::move(s.ps);
+  rates_.a = std::move(s.a);
+  step_ = s.step;
+  time_ = s.time;
+  dt_ = s.dt;
+  next_dt_ = s.next_dt;
+  first_step_ = s.first_step;
+  have_next_dt_ = s.have_next_dt;
+  char name[64];
+  std::snprintf(name, sizeof name, "postmortem_%06ld.h5", step_);
+  const fs::path file = out_dir_ / name;
+  try {
+    write_checkpoint(file);
+    o << "\nthe state before the failing step is in " << file.string()
+      << " (armando run CASE --restart " << file.string() << " repeats the step)";
+  } catch (const std::exception& w) {
+    o << "\nno post-mortem checkpoint could be written: " << w.what();
+  }
+  throw RunError(o.str());
+}
+
 void Simulation::advance() {
+  save_step_start();
+  try {
+    take_step();
+  } catch (const RunError& e) {
+    fail_step(e, step_start_->step + 1);
+  }
+}
+
+void Simulation::take_step() {
   auto t0 = Clock::now();
   maybe_reorder();
   phases_.neighbours += seconds_since(t0);
@@ -495,12 +578,18 @@ RunSummary Simulation::run() {
   const bool tty = isatty(fileno(stderr)) != 0 && !opt_.quiet;
   const long first = step_;
   const bool write_ckpt = case_.output.boolean("checkpoint");
+  folder_->mark();
 
   if (opt_.restart.empty()) {
     // The step-0 snapshot shows the initial pressure and sound speed, and the first step
     // size needs them: evaluate the initial state once.
     if (first_step_ && !initial_evaluated_) {
-      evaluate(time_, 0.0);
+      save_step_start();
+      try {
+        evaluate(time_, 0.0);
+      } catch (const RunError& e) {
+        fail_step(e, step_);
+      }
       initial_evaluated_ = true;
     }
     write_outputs(false);
@@ -541,7 +630,11 @@ RunSummary Simulation::run() {
       } else if (!opt_.quiet) {
         spdlog::info("step {} t = {:.6e} s dt = {:.3e} s ETA {:.1f} s", step_, time_, dt_, eta);
       }
+      if (tty || opt_.quiet)
+        log_to_file_only("info",
+                         fmt::format("step {} t = {:.6e} s dt = {:.3e} s", step_, time_, dt_));
     }
+    check_run_log();
     if (g_stop) {
       if (write_ckpt)
         spdlog::warn("stop requested: writing a checkpoint at step {}", step_);

@@ -74,10 +74,19 @@ class PointwiseEos : public Eos {
     // Rare path: find the first offending particle, serially, and report it.
     for (const Index i : idx) {
       if (!(rho[i] > 0.0))
-        throw RunError(std::string("eos '") + Model::config_name + "': density " +
-                       std::to_string(rho[i]) + " kg/m^3 is not positive");
+        throw ParticleError(i, "rho",
+                            std::string("eos '") + Model::config_name + "': density " +
+                                std::to_string(rho[i]) + " kg/m^3 is not positive");
       double pr = 0.0, c2 = 0.0;
-      if (!m.raw_state(rho[i], e[i], pr, c2)) m.reject(rho[i], e[i]);
+      if (!m.raw_state(rho[i], e[i], pr, c2)) {
+        try {
+          m.reject(rho[i], e[i]);
+        } catch (const RunError& err) {
+          throw ParticleError(i, "rho, e",
+                              std::string(err.what()) + " (rho = " + std::to_string(rho[i]) +
+                                  " kg/m^3, e = " + std::to_string(e[i]) + " J/kg)");
+        }
+      }
     }
   }
 

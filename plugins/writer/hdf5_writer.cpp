@@ -93,8 +93,24 @@ class Hdf5Writer final : public Writer {
     } else {
       if (!run_file_)
         run_file_ = std::make_unique<SnapshotFile>(info_.output_dir / (stem() + ".h5"), info_);
+      // A write that fails half-way leaves HDF5's metadata unusable, and the snapshots before
+      // it with it: check for room first (twice the last snapshot's size), and on a shortage
+      // end the run with the file as it stands.
+      const std::uintmax_t before = run_file_->size();
+      const std::string shortage =
+          last_growth_ > 0 ? no_room_to_grow(run_file_->final_path(), before, 2 * last_growth_)
+                           : "";
+      if (!shortage.empty()) {
+        const std::string file = run_file_->final_path().string();
+        close();
+        throw RunError("cannot write '" + file + "': the snapshot of step " +
+                       std::to_string(f.step) + " (about " + std::to_string(last_growth_) +
+                       " bytes) would pass " + shortage + "; the file keeps the " +
+                       std::to_string(entries_.size()) + " snapshots before it");
+      }
       entries_.push_back({stem() + ".h5", run_file_->add(f, fields)});
       run_file_->flush();
+      last_growth_ = run_file_->size() - before;
     }
   }
 
@@ -113,6 +129,7 @@ class Hdf5Writer final : public Writer {
 
   bool per_snapshot_;
   std::unique_ptr<SnapshotFile> run_file_;
+  std::uintmax_t last_growth_ = 0;  // bytes the last snapshot added to the run file
   std::vector<XdmfEntry> entries_;
 };
 

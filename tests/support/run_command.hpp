@@ -53,4 +53,28 @@ inline std::filesystem::path write_text(const std::filesystem::path& p, const st
   return p;
 }
 
+// A fresh, empty folder for one test's files: <tmp>/<group>_<pid>/<name>.
+inline std::filesystem::path fresh_scratch(const std::string& group, const std::string& name) {
+  const auto d =
+      std::filesystem::temp_directory_path() / (group + "_" + std::to_string(::getpid())) / name;
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d;
+}
+
+// Start `armando run CASE --output OUT --quiet [extra]` in the background (one thread);
+// returns its pid, for tests that signal a live run.
+inline pid_t spawn_run(const std::filesystem::path& case_file, const std::filesystem::path& out,
+                       const char* extra = nullptr) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    setenv("OMP_NUM_THREADS", "1", 1);
+    const std::string exe = armando_exe();
+    execl(exe.c_str(), exe.c_str(), "run", case_file.c_str(), "--output", out.c_str(), "--quiet",
+          extra, static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  return pid;
+}
+
 }  // namespace armando::testing

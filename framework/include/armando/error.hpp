@@ -2,6 +2,7 @@
 // valid case failed while running (exit code 1). Both carry a finished, human message.
 #pragma once
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -26,6 +27,21 @@ class InputError : public std::runtime_error {
 class RunError : public std::runtime_error {
  public:
   explicit RunError(const std::string& msg) : std::runtime_error(msg) {}
+};
+
+// A run failure at one particle. `index` is the particle's place in the ParticleSet (models
+// know it, not the id); the simulation adds the step and the particle's id to the message.
+// `field` names the quantity that went wrong ("rho", "e", ...; empty when none applies).
+class ParticleError : public RunError {
+ public:
+  ParticleError(std::size_t index, std::string field, const std::string& msg)
+      : RunError(msg), index_(index), field_(std::move(field)) {}
+  std::size_t index() const { return index_; }
+  const std::string& field() const { return field_; }
+
+ private:
+  std::size_t index_;
+  std::string field_;
 };
 
 // "did you mean" helper: the candidate nearest to `word` by edit distance, or "" when none

@@ -51,8 +51,11 @@ struct RunOptions {
   std::filesystem::path output_dir;  // overrides output.dir when not empty
   long max_steps = -1;               // overrides time.steps when >= 0
   std::filesystem::path restart;     // checkpoint to continue from
+  bool overwrite = false;            // clear an earlier run's outputs in the folder first
   bool quiet = false;
 };
+
+class OutputFolder;
 
 class Simulation final : public Driver {
  public:
@@ -91,7 +94,13 @@ class Simulation final : public Driver {
 
  private:
   double choose_dt();
+  void take_step();
   void check_state() const;
+  // Post-mortem: the state at the start of each step is kept; a failing step restores it,
+  // writes it as a checkpoint and throws a RunError naming step, particle, field and file.
+  struct StepStart;
+  void save_step_start();
+  [[noreturn]] void fail_step(const RunError& e, long failing_step);
   void write_outputs(bool final_frame);
   void maybe_reorder();
 
@@ -141,6 +150,8 @@ class Simulation final : public Driver {
   double ghost_sum_ = 0;
   long evaluations_ = 0;
   std::map<std::string, std::vector<double>> restored_rates_;
+  std::unique_ptr<StepStart> step_start_;
+  std::unique_ptr<OutputFolder> folder_;  // locked for the simulation's life
 };
 
 }  // namespace armando

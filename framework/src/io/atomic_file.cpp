@@ -1,7 +1,9 @@
 #include "armando/io/atomic_file.hpp"
 
 #include <fcntl.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
+#include <sys/statvfs.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -47,6 +49,20 @@ void sync_file(const fs::path& p, const fs::path& shown) {
     fail("write", shown, err);
   }
   ::close(fd);
+}
+
+// Every byte, or a RunError naming `shown`.
+void write_all(int fd, const char* p, std::size_t bytes, const fs::path& shown) {
+  while (bytes > 0) {
+    const ssize_t n = ::write(fd, p, bytes);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      fail("write", shown, errno);
+    }
+    if (n == 0) fail("write", shown, ENOSPC);
+    p += n;
+    bytes -= static_cast<std::size_t>(n);
+  }
 }
 
 void rename_over(const fs::path& from, const fs::path& to) {
@@ -97,17 +113,7 @@ AtomicFile::~AtomicFile() {
 }
 
 void AtomicFile::write(const void* data, std::size_t bytes) {
-  const char* p = static_cast<const char*>(data);
-  while (bytes > 0) {
-    const ssize_t n = ::write(fd_, p, bytes);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      fail("write", final_, errno);
-    }
-    if (n == 0) fail("write", final_, ENOSPC);
-    p += n;
-    bytes -= static_cast<std::size_t>(n);
-  }
+  write_all(fd_, static_cast<const char*>(data), bytes, final_);
 }
 
 void AtomicFile::commit() {
@@ -141,9 +147,39 @@ void AtomicReplace::commit() {
 // --- helpers ------------------------------------------------------------------------------
 
 void write_file_atomic(const fs::path& final_path, std::string_view content) {
+  std::error_code ec;
+  const fs::file_status st = fs::status(final_path, ec);
+  if (!ec && fs::exists(st) && !fs::is_regular_file(st) && !fs::is_directory(st)) {
+    // A device or pipe (/dev/stdout, /dev/full): written in place; a rename would replace
+    // the device node itself.
+    const int fd = ::open(final_path.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
+    if (fd < 0) fail("write", final_path, errno);
+    try {
+      write_all(fd, content.data(), content.size(), final_path);
+    } catch (...) {
+      ::close(fd);
+      throw;
+    }
+    if (::close(fd) != 0) fail("write", final_path, errno);
+    return;
+  }
   AtomicFile f(final_path);
   f.write(content);
   f.commit();
+}
+
+std::string no_room_to_grow(const fs::path& file, std::uintmax_t current, std::uintmax_t more) {
+  rlimit rl{};
+  if (::getrlimit(RLIMIT_FSIZE, &rl) == 0 && rl.rlim_cur != RLIM_INFINITY &&
+      current + more > rl.rlim_cur)
+    return "the file-size limit of " + std::to_string(rl.rlim_cur) + " bytes";
+  struct statvfs vfs {};
+  fs::path dir = file.parent_path();
+  if (dir.empty()) dir = ".";
+  if (::statvfs(dir.c_str(), &vfs) != 0) return "";
+  const std::uintmax_t free = static_cast<std::uintmax_t>(vfs.f_bavail) * vfs.f_frsize;
+  if (free < more) return "the free space of " + std::to_string(free) + " bytes";
+  return "";
 }
 
 void check_writable_dir(const fs::path& dir) {

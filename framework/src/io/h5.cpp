@@ -63,7 +63,14 @@ void Handle::reset() {
 
 void Ctx::fail(const std::string& what) const {
   std::string msg = (writing ? "cannot write '" : "cannot read '") + file.string() + "': " + what;
-  const std::string why = last_error();
+  std::string why = last_error();
+  // A failed system call comes as "file write failed: time = ..., error message = 'File too
+  // large', ...": keep the reason.
+  const auto at = why.find("error message = '");
+  if (at != std::string::npos) {
+    const auto end = why.find('\'', at + 17);
+    why = why.substr(0, why.find(':')) + ": " + why.substr(at + 17, end - at - 17);
+  }
   if (!why.empty()) msg += " (HDF5: " + why + ")";
   if (writing) throw RunError(msg);
   throw InputError(msg);
@@ -71,7 +78,13 @@ void Ctx::fail(const std::string& what) const {
 
 void quiet() {
   static std::once_flag once;
-  std::call_once(once, [] { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); });
+  std::call_once(once, [] {
+    // HDF5 1.10 closes its files again at exit; one whose close failed (full disk) then
+    // crashes it (SIGSEGV after the error was reported). Every file here is closed by its
+    // Handle, so the library's exit handler has nothing to do: leave it out.
+    H5dont_atexit();
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  });
 }
 
 Handle create_file(const std::filesystem::path& path, const Ctx& c) {

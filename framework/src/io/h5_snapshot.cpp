@@ -105,6 +105,12 @@ void SnapshotFile::flush() {
   m.ctx.check(H5Fflush(m.file, H5F_SCOPE_GLOBAL), "cannot flush the file");
 }
 
+std::uintmax_t SnapshotFile::size() const {
+  hsize_t n = 0;
+  impl_->ctx.check(H5Fget_filesize(impl_->file, &n), "cannot get the file size");
+  return n;
+}
+
 void SnapshotFile::commit() {
   Impl& m = *impl_;
   if (m.committed) return;

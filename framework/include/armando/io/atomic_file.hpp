@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -63,8 +64,15 @@ class AtomicReplace {
   bool committed_ = false;
 };
 
-// Whole text or binary content in one call.
+// Whole text or binary content in one call. A path that names a device or a pipe
+// (/dev/stdout) is written in place, not replaced.
 void write_file_atomic(const std::filesystem::path& final_path, std::string_view content);
+
+// Why a file of `current` bytes cannot grow by `more` bytes ("the file-size limit of N
+// bytes", "the free space of N bytes"), or "" when it can. For files that cannot be made
+// atomic piece by piece (one HDF5 file per run): check before growing them.
+std::string no_room_to_grow(const std::filesystem::path& file, std::uintmax_t current,
+                            std::uintmax_t more);
 
 // The run calls this before starting: creates the folder if needed, then proves it can hold
 // a file (creates, syncs and removes a probe). InputError naming the folder otherwise.

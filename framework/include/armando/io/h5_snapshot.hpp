@@ -10,6 +10,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -48,6 +49,8 @@ class SnapshotFile {
   SnapshotRecord add(const Frame& frame, const std::vector<OutputField>& fields);
   // Push what is written so far to the operating system (the file stays temporary).
   void flush();
+  // Bytes the file takes now.
+  std::uintmax_t size() const;
   // Close, sync and rename to the final name.
   void commit();
 
