@@ -31,6 +31,7 @@ void run_usage() {
       "  --restart FILE.h5     continue from a checkpoint written by an earlier run\n"
       "  --summary-json FILE   write the run summary (speed, phases, memory) as JSON\n"
       "  --overwrite           clear the outputs of an earlier run in the output folder first\n"
+      "  --restart-anyway      restart although the case's physics changed since the checkpoint\n"
       "  --quiet               warnings and errors only\n"
       "SIGINT/SIGTERM finish the current step, write a checkpoint and stop (exit 1).\n");
 }
@@ -48,7 +49,7 @@ int cmd_run(int argc, char** argv) {
     std::string case_file, output, summary, restart;
     std::vector<std::string> sets;
     long steps = -1;
-    bool quiet = false, overwrite = false;
+    bool quiet = false, overwrite = false, restart_anyway = false;
     for (int i = 1; i < argc; ++i) {
       const std::string a = argv[i];
       auto value = [&](const char* opt) -> std::string {
@@ -78,6 +79,8 @@ int cmd_run(int argc, char** argv) {
         quiet = true;
       else if (a == "--overwrite")
         overwrite = true;
+      else if (a == "--restart-anyway")
+        restart_anyway = true;
       else if (!a.empty() && a[0] == '-')
         throw InputError("run: unknown option '" + a + "' (see armando run --help)");
       else if (case_file.empty())
@@ -96,6 +99,7 @@ int cmd_run(int argc, char** argv) {
     opt.restart = restart;
     opt.quiet = quiet;
     opt.overwrite = overwrite;
+    opt.restart_anyway = restart_anyway;
     // Past a file-size limit a write fails with EFBIG (named in the error) instead of
     // killing the process.
     std::signal(SIGXFSZ, SIG_IGN);

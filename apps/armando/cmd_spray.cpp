@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -135,6 +136,10 @@ Arguments parse(int argc, char** argv) {
     throw InputError("spray: no mesh file given (armando spray MESH --dx DX -o FILE)");
   if (!have_dx) throw InputError("spray: --dx is required");
   if (a.output.empty()) throw InputError("spray: -o FILE is required");
+  std::error_code ec;
+  if (a.output == a.mesh || std::filesystem::equivalent(a.output, a.mesh, ec))
+    throw InputError("spray: the output '" + a.output + "' is the input mesh '" + a.mesh +
+                     "'; writing it would destroy the mesh: choose another -o");
   if (!(a.scale > 0)) throw InputError("--scale must be positive");
   return a;
 }

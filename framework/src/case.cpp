@@ -1,6 +1,7 @@
 #include "armando/case.hpp"
 
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "armando/plugin_loader.hpp"
@@ -213,6 +214,7 @@ void fill_case(Case& c, Registry& reg) {
 
   c.name = root["name"] ? root["name"].Scalar() : c.file.stem().string();
   if (c.name.empty()) c.name = "case";
+  check_file_name(c.name, root["name"], c.file, "name");
   if (const YAML::Node d = root["dimension"]) {
     try {
       c.dim = d.as<int>();
@@ -267,6 +269,8 @@ void fill_case(Case& c, Registry& reg) {
 
   const YAML::Node out = root["output"];
   c.output = Params::from_yaml(out, output_parameters(), c.file.string(), "output", {"writers"});
+  check_file_name(c.output.string("log_file"), out ? out["log_file"] : out, c.file,
+                  "output.log_file");
   if (out && out["writers"]) {
     const YAML::Node ws = out["writers"];
     if (!ws.IsSequence()) throw InputError(loc(ws, c.file), "output.writers must be a list");
@@ -291,13 +295,56 @@ void fill_case(Case& c, Registry& reg) {
   }
 }
 
+// yaml-cpp keeps both entries of a repeated key, and lookups see one of them: refuse.
+void reject_duplicate_keys(const YAML::Node& n, const fs::path& file) {
+  if (n.IsSequence()) {
+    for (const auto& item : n) reject_duplicate_keys(item, file);
+  } else if (n.IsMap()) {
+    std::map<std::string, YAML::Node> seen;
+    for (auto it = n.begin(); it != n.end(); ++it) {
+      const std::string key = it->first.Scalar();
+      const auto [first, fresh] = seen.emplace(key, it->first);
+      if (!fresh)
+        throw InputError(loc(it->first, file), "duplicate key '" + key + "' (first at line " +
+                                                   std::to_string(first->second.Mark().line + 1) +
+                                                   "); give each key once");
+      reject_duplicate_keys(it->second, file);
+    }
+  }
+}
+
 YAML::Node parse_yaml(const std::string& text, const fs::path& file) {
+  std::vector<YAML::Node> docs;
   try {
-    return YAML::Load(text);
+    docs = YAML::LoadAll(text);
   } catch (const YAML::Exception& e) {
     SourceLocation l{file.string(), e.mark.line + 1, e.mark.column + 1};
     throw InputError(l, "YAML syntax error: " + e.msg);
   }
+  if (docs.size() > 1)
+    throw InputError(loc(docs[1], file),
+                     "a second YAML document ('---'): a case file holds one document");
+  if (docs.empty()) return YAML::Node();
+  reject_duplicate_keys(docs[0], file);
+  return docs[0];
+}
+
+// A list index in a --set key: digits only ("1e3" and "1foo" are not 1).
+std::size_t list_index(const std::string& p, const std::string& set) {
+  const bool digits =
+      !p.empty() && p.size() < 10 && p.find_first_not_of("0123456789") == std::string::npos;
+  if (!digits) throw InputError("--set " + set + ": '" + p + "' must be a list index (0, 1, ...)");
+  return std::stoul(p);
+}
+
+// A name that becomes part of a file name in the output folder: no folder in it.
+void check_file_name(const std::string& name, const YAML::Node& where, const fs::path& file,
+                     const std::string& what) {
+  if (name.empty() || name == "." || name == ".." || name.find('/') != std::string::npos ||
+      name.find('\\') != std::string::npos || name.find('\0') != std::string::npos)
+    throw InputError(loc(where, file), what + " '" + name +
+                                           "' must be a file name, without '/' or '..': outputs "
+                                           "stay inside the output folder");
 }
 
 }  // namespace
@@ -323,12 +370,7 @@ void apply_overrides(YAML::Node& root, const std::vector<std::string>& sets) {
       YAML::Node cur = chain.back();
       const std::string& p = parts[i];
       if (cur.IsSequence()) {
-        std::size_t idx = 0;
-        try {
-          idx = std::stoul(p);
-        } catch (...) {
-          throw InputError("--set " + s + ": '" + p + "' must be a list index");
-        }
+        const std::size_t idx = list_index(p, s);
         if (idx > cur.size()) throw InputError("--set " + s + ": index " + p + " out of range");
         if (idx == cur.size()) cur.push_back(YAML::Node(YAML::NodeType::Map));  // append
         chain.push_back(cur[idx]);
@@ -350,12 +392,7 @@ void apply_overrides(YAML::Node& root, const std::vector<std::string>& sets) {
       last["type"] = t;
     }
     if (last.IsSequence()) {
-      std::size_t idx = 0;
-      try {
-        idx = std::stoul(parts.back());
-      } catch (...) {
-        throw InputError("--set " + s + ": '" + parts.back() + "' must be a list index");
-      }
+      const std::size_t idx = list_index(parts.back(), s);
       if (idx >= last.size()) throw InputError("--set " + s + ": index out of range");
       last[idx] = value;
     } else {
@@ -375,14 +412,21 @@ Case load_case_text(const std::string& yaml, const fs::path& dir,
 }
 
 Case load_case(const fs::path& file, const std::vector<std::string>& sets, Registry& reg) {
-  std::ifstream in(file);
+  std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError("cannot read case file " + file.string());
-  std::stringstream ss;
-  ss << in.rdbuf();
+  // Case files are a few kB; particles come from lattices and particle files. A cap keeps
+  // `armando check /dev/zero` (or a mesh given as the case) from eating the memory.
+  constexpr std::size_t max_case_bytes = 16u << 20;
+  std::string text(max_case_bytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > max_case_bytes)
+    throw InputError("case file " + file.string() + " is larger than " +
+                     std::to_string(max_case_bytes >> 20) + " MiB: not a case file");
   Case c;
   c.file = file;
   c.dir = file.parent_path().empty() ? fs::path(".") : file.parent_path();
-  c.root = parse_yaml(ss.str(), file);
+  c.root = parse_yaml(text, file);
   apply_overrides(c.root, sets);
   fill_case(c, reg);
   return c;

@@ -1,6 +1,7 @@
 #include "setup_external.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "armando/error.hpp"
 #include "armando/geometry/read_mesh.hpp"
@@ -48,6 +49,27 @@ void append_particles(ParticleSet& ps, const ParticleSet& src,
   }
 }
 
+// A value the file holds that no particle can have: the dataset and index named. Zero
+// density, mass or h means "not in the file" (missing datasets read as zero).
+void check_file_values(const ParticleSet& src, const std::filesystem::path& path) {
+  auto bad = [&](const char* dataset, std::size_t k, double v, const char* why) {
+    throw InputError("particle file " + path.string() + ": dataset '" + dataset + "' holds " +
+                     std::to_string(v) + " at index " + std::to_string(k) + " (" + why + ")");
+  };
+  for (std::size_t k = 0; k < src.n_real; ++k) {
+    if (!(src.rho[k] >= 0) || !std::isfinite(src.rho[k]))
+      bad("rho", k, src.rho[k], "a density is positive");
+    if (!(src.m[k] >= 0) || !std::isfinite(src.m[k])) bad("m", k, src.m[k], "a mass is positive");
+    if (!(src.h[k] >= 0) || !std::isfinite(src.h[k]))
+      bad("h", k, src.h[k], "a smoothing length is positive");
+    if (!std::isfinite(src.e[k])) bad("e", k, src.e[k], "a specific energy is finite");
+    for (int d = 0; d < 3; ++d) {
+      if (!std::isfinite(src.x[d][k])) bad("position", k, src.x[d][k], "a position is finite");
+      if (!std::isfinite(src.v[d][k])) bad("velocity", k, src.v[d][k], "a velocity is finite");
+    }
+  }
+}
+
 }  // namespace
 
 void load_external(const std::string& shape, const std::filesystem::path& path, const Params& r,
@@ -55,6 +77,7 @@ void load_external(const std::string& shape, const std::filesystem::path& path, 
   if (shape == "file") {
     std::vector<std::string> names;
     const ParticleSet src = read_particle_file(path, &names);
+    check_file_values(src, path);
     // A region that names a material overrides the file's; otherwise file names map by name.
     append_particles(ps, src, names, c, material, r.string("material").empty(), path);
     const double dx = r.real("dx");

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <set>
 #include <sstream>
 
 #include "armando/heating_supply.hpp"
@@ -22,6 +23,7 @@
 #include "armando/setup.hpp"
 #include "armando/temperature.hpp"
 #include "build_model.hpp"
+#include "restart_check.hpp"
 
 namespace armando {
 
@@ -115,6 +117,7 @@ Simulation::Simulation(const Case& c, Registry& reg, const RunOptions& opt) : ca
   dt_ = tp.real("dt");
   checkpoint_every_ = c.output.integer("checkpoint_every");
 
+  std::set<std::string> restored_fields;
   if (!opt.restart.empty() && is_snapshot_file(opt.restart)) {
     SnapshotRestart r = read_restart_snapshot(opt.restart, c.material_names());
     ps_ = std::move(r.particles);
@@ -130,9 +133,8 @@ Simulation::Simulation(const Case& c, Registry& reg, const RunOptions& opt) : ca
   } else if (!opt.restart.empty()) {
     CheckpointState st;
     ps_ = read_checkpoint(opt.restart, st);
-    if (ps_.dim != c.dim)
-      throw InputError("checkpoint " + opt.restart.string() + " is " + std::to_string(ps_.dim) +
-                       "D but the case is " + std::to_string(c.dim) + "D");
+    verify_restart(opt.restart, st, ps_, c, opt.restart_anyway);
+    for (const auto& [name, f] : ps_.extras()) restored_fields.insert(name);
     step_ = st.step;
     time_ = st.time;
     dt_ = st.dt;
@@ -159,6 +161,8 @@ Simulation::Simulation(const Case& c, Registry& reg, const RunOptions& opt) : ca
   }
   ps_.add_field("heating_power", 1, "W/m^3", false, false);
   integrator_->register_fields(ps_);
+  if (!opt.restart.empty())
+    verify_restored_fields(opt.restart, restored_fields, ps_, opt.restart_anyway);
   if (has_temperature(c.materials)) add_temperature_fields(ps_);
   for (std::size_t i = 0; i < ps_.n_real; ++i)
     if (ps_.material[i] < 0 || static_cast<std::size_t>(ps_.material[i]) >= eos_.size())

@@ -52,6 +52,7 @@ struct RunOptions {
   long max_steps = -1;               // overrides time.steps when >= 0
   std::filesystem::path restart;     // checkpoint to continue from
   bool overwrite = false;            // clear an earlier run's outputs in the folder first
+  bool restart_anyway = false;       // restart with a changed case or missing state
   bool quiet = false;
 };
 
