@@ -119,6 +119,16 @@ SourceLocation loc(const YAML::Node& n, const fs::path& file) {
   return l;
 }
 
+// A name that becomes part of a file name in the output folder: no folder in it.
+void check_file_name(const std::string& name, const YAML::Node& where, const fs::path& file,
+                     const std::string& what) {
+  if (name.empty() || name == "." || name == ".." || name.find('/') != std::string::npos ||
+      name.find('\\') != std::string::npos || name.find('\0') != std::string::npos)
+    throw InputError(loc(where, file), what + " '" + name +
+                                           "' must be a file name, without '/' or '..': outputs "
+                                           "stay inside the output folder");
+}
+
 const std::vector<std::string>& top_level_keys() {
   static const std::vector<std::string> k = {"name",       "dimension", "plugins",   "kernel",
                                              "nnps",       "density",   "smoothing", "integrator",
@@ -335,16 +345,6 @@ std::size_t list_index(const std::string& p, const std::string& set) {
       !p.empty() && p.size() < 10 && p.find_first_not_of("0123456789") == std::string::npos;
   if (!digits) throw InputError("--set " + set + ": '" + p + "' must be a list index (0, 1, ...)");
   return std::stoul(p);
-}
-
-// A name that becomes part of a file name in the output folder: no folder in it.
-void check_file_name(const std::string& name, const YAML::Node& where, const fs::path& file,
-                     const std::string& what) {
-  if (name.empty() || name == "." || name == ".." || name.find('/') != std::string::npos ||
-      name.find('\\') != std::string::npos || name.find('\0') != std::string::npos)
-    throw InputError(loc(where, file), what + " '" + name +
-                                           "' must be a file name, without '/' or '..': outputs "
-                                           "stay inside the output folder");
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 // restarts from a checkpoint of another case or with broken values, oversized case files.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "armando/io/checkpoint.hpp"
@@ -92,15 +93,11 @@ TEST(InputGuard, CaseFileSizeIsCapped) {
 TEST(InputGuard, SprayRefusesToOverwriteItsInput) {
   const fs::path d = fresh_scratch("armando_guard", "spray");
   const fs::path mesh = fs::path(ARMANDO_SOURCE_DIR) / "tests" / "data" / "meshes";
-  fs::path any;
-  for (const auto& e : fs::directory_iterator(mesh))
-    if (e.path().extension() == ".bdf") any = e.path();
-  ASSERT_FALSE(any.empty());
-  const fs::path copy = d / "v.bdf";
-  fs::copy_file(any, copy);
+  const fs::path copy = d / "v.geo";
+  fs::copy_file(mesh / "cube.geo", copy);
   const std::string before = read_text(copy);
   const auto r = run_command(armando_exe() + " spray " + copy.string() + " --dx 0.01 -o " +
-                             (d / "." / "v.bdf").string());
+                             (d / "." / "v.geo").string());
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("is the input mesh"), std::string::npos) << r.err;
   EXPECT_EQ(read_text(copy), before);
