@@ -15,8 +15,8 @@
 #include "armando/heating_supply.hpp"
 #include "armando/io/atomic_file.hpp"
 #include "armando/io/checkpoint.hpp"
-#include "armando/io/snapshot_restart.hpp"
 #include "armando/io/output_folder.hpp"
+#include "armando/io/snapshot_restart.hpp"
 #include "armando/pair_sum.hpp"
 #include "armando/parallel_errors.hpp"
 #include "armando/run_log.hpp"
@@ -161,7 +161,9 @@ Simulation::Simulation(const Case& c, Registry& reg, const RunOptions& opt) : ca
   }
   ps_.add_field("heating_power", 1, "W/m^3", false, false);
   integrator_->register_fields(ps_);
-  if (!opt.restart.empty())
+  // A snapshot restart starts the integrator afresh (warned above); a checkpoint must hold
+  // every field the models keep.
+  if (!opt.restart.empty() && !is_snapshot_file(opt.restart))
     verify_restored_fields(opt.restart, restored_fields, ps_, opt.restart_anyway);
   if (has_temperature(c.materials)) add_temperature_fields(ps_);
   for (std::size_t i = 0; i < ps_.n_real; ++i)
