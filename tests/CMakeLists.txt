@@ -19,8 +19,12 @@ function(armando_add_test_dir dir label)
     target_include_directories(${target} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/support")
     target_compile_definitions(${target} PRIVATE
       ARMANDO_SOURCE_DIR="${CMAKE_SOURCE_DIR}" ARMANDO_BINARY_DIR="${CMAKE_BINARY_DIR}"
-      ARMANDO_APP="$<TARGET_FILE:armando>" ARMANDO_FIXTURES="${ARMANDO_FIXTURES}"
+      ARMANDO_APP="$<TARGET_FILE:armando>"
       ARMANDO_TEST_MESHES="${ARMANDO_TEST_MESHES}" ARMANDO_PLUGIN_DIR="${ARMANDO_PLUGIN_BUILD_DIR}")
+    # Only the cross-checks learn where ../shared/fixtures would be: no other test can read it.
+    if(label STREQUAL "fixtures")
+      target_compile_definitions(${target} PRIVATE ARMANDO_FIXTURES="${ARMANDO_FIXTURES}")
+    endif()
     armando_warnings(${target})
     add_dependencies(${target} armando armando_plugins armando_test_meshes)
     gtest_discover_tests(${target} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
