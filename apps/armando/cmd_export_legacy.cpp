@@ -11,9 +11,11 @@
 #include <string>
 #include <system_error>
 
+#include "armando/build_model.hpp"
 #include "armando/case.hpp"
 #include "armando/eos.hpp"
 #include "armando/error.hpp"
+#include "armando/io/atomic_file.hpp"
 #include "armando/io/particle_file.hpp"
 #include "armando/plugin_loader.hpp"
 #include "armando/setup.hpp"
@@ -192,15 +194,7 @@ Export build_export(const Case& c, Registry& reg) {
 
   // Particles, built as a run would build them.
   std::vector<std::shared_ptr<Eos>> eos;
-  for (const auto& m : c.materials) {
-    ModelContext ctx;
-    ctx.dim = c.dim;
-    ctx.case_dir = c.dir;
-    ctx.owner = m.eos.path;
-    ctx.registry = &reg;
-    ctx.materials = c.material_names();
-    eos.push_back(reg.create<Eos>(m.eos.type, m.eos.params, ctx));
-  }
+  for (const auto& m : c.materials) eos.push_back(build_model<Eos>(c, m.eos, reg));
   const ParticleSet ps = make_particles(c, eos);
   const ExtraField* normal = ps.has_field("normal") ? &ps.field("normal") : nullptr;
   ex.real.dim = ex.virt.dim = c.dim;
@@ -309,10 +303,9 @@ int cmd_export_legacy(int argc, char** argv) {
       fs::copy_file(ex.fluka_file, out / "fluka_binning", fs::copy_options::overwrite_existing, ec);
       if (ec) throw RunError("cannot copy " + ex.fluka_file + ": " + ec.message());
     }
-    std::FILE* f = std::fopen((out / "input.sph").string().c_str(), "w");
-    if (!f) throw RunError("cannot write " + (out / "input.sph").string());
-    std::fputs(ex.sph.c_str(), f);
-    if (std::fclose(f) != 0) throw RunError("write failed: " + (out / "input.sph").string());
+    AtomicFile sph(out / "input.sph");
+    sph.write(ex.sph);
+    sph.commit();
     if (json) {
       std::string m = "[";
       for (std::size_t k = 0; k < ex.misfits.size(); ++k)

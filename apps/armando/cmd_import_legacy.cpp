@@ -5,12 +5,12 @@
 // with every plugin. It never writes into the folder it reads: an output folder inside the
 // input folder (or holding it) is refused.
 #include <cstdio>
-#include <fstream>
 #include <string>
 #include <system_error>
 
 #include "armando/case.hpp"
 #include "armando/error.hpp"
+#include "armando/io/atomic_file.hpp"
 #include "armando/io/particle_file.hpp"
 #include "armando/plugin_loader.hpp"
 #include "cli.hpp"
@@ -52,20 +52,6 @@ bool within(const fs::path& inner, const fs::path& outer) {
     if (ia == a.end() || *ia != *ib) return false;
   }
   return true;
-}
-
-void write_text_atomically(const fs::path& file, const std::string& text) {
-  const fs::path tmp = file.string() + ".tmp";
-  {
-    std::ofstream o(tmp, std::ios::binary | std::ios::trunc);
-    o << text;
-    o.flush();
-    if (!o) throw RunError("cannot write " + tmp.string());
-  }
-  std::error_code ec;
-  fs::rename(tmp, file, ec);
-  if (ec)
-    throw RunError("cannot rename " + tmp.string() + " to " + file.string() + ": " + ec.message());
 }
 
 }  // namespace
@@ -132,7 +118,9 @@ int cmd_import_legacy(int argc, char** argv) {
       if (ec)
         throw RunError("cannot copy " + (fs::path(in_dir) / f).string() + ": " + ec.message());
     }
-    write_text_atomically(out / "case.yaml", im.yaml);
+    AtomicFile yaml(out / "case.yaml");
+    yaml.write(im.yaml);
+    yaml.commit();
 
     // The new case must stand on its own: every model and parameter checked by its plugin.
     try {

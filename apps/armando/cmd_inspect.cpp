@@ -52,21 +52,6 @@ std::vector<double> point(const std::string& text) {
   return v;
 }
 
-std::string json_string(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') o += '\\';
-    if (static_cast<unsigned char>(c) < 0x20) {
-      char b[8];
-      std::snprintf(b, sizeof b, "\\u%04x", c);
-      o += b;
-      continue;
-    }
-    o += c;
-  }
-  return o + "\"";
-}
-
 std::string num(double v) {
   if (!std::isfinite(v)) return "null";
   char b[32];

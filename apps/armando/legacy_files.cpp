@@ -4,12 +4,12 @@
 #include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
 
 #include "armando/error.hpp"
+#include "armando/io/atomic_file.hpp"
 
 namespace armando::app::legacy {
 
@@ -330,32 +330,33 @@ ParticleSetFiles read_particle_set(const fs::path& dir, const std::string& prefi
 
 void write_particle_set(const fs::path& dir, const std::string& prefix,
                         const ParticleSetFiles& set) {
-  const auto open = [&](const std::string& name) {
-    const fs::path p = dir / (prefix + name);
-    std::FILE* f = std::fopen(p.string().c_str(), "w");
-    if (!f) throw RunError("cannot write " + p.string());
-    return std::make_pair(f, p);
+  // Built piece by piece (GCC 12 warns falsely on chains of string + string).
+  std::string xv = std::to_string(set.rows.size()), st, ot;
+  xv += '\n';
+  const auto field = [](std::string& line, const std::string& text) {
+    line += ' ';
+    line += text;
   };
-  const auto close = [](std::pair<std::FILE*, fs::path> f) {
-    if (std::ferror(f.first) != 0 || std::fclose(f.first) != 0)
-      throw RunError("write failed: " + f.second.string());
-  };
-  auto xv = open("_xv.dat");
-  auto st = open("_state.dat");
-  auto ot = open("_other.dat");
-  std::fprintf(xv.first, "%zu\n", set.rows.size());
   for (const Row& r : set.rows) {
-    std::fprintf(xv.first, "%ld", r.index);
-    for (int a = 0; a < set.dim; ++a) std::fprintf(xv.first, " %s", exact_number(r.x[a]).c_str());
-    for (int a = 0; a < set.dim; ++a) std::fprintf(xv.first, " %s", exact_number(r.v[a]).c_str());
-    std::fputc('\n', xv.first);
-    std::fprintf(st.first, "%ld %s %s %s %s\n", r.index, exact_number(r.m).c_str(),
-                 exact_number(r.rho).c_str(), exact_number(r.p).c_str(), exact_number(r.e).c_str());
-    std::fprintf(ot.first, "%ld %d %s\n", r.index, r.material, exact_number(r.h).c_str());
+    const std::string idx = std::to_string(r.index);
+    xv += idx;
+    for (int a = 0; a < set.dim; ++a) field(xv, exact_number(r.x[a]));
+    for (int a = 0; a < set.dim; ++a) field(xv, exact_number(r.v[a]));
+    xv += '\n';
+    st += idx;
+    for (double v : {r.m, r.rho, r.p, r.e}) field(st, exact_number(v));
+    st += '\n';
+    ot += idx;
+    field(ot, std::to_string(r.material));
+    field(ot, exact_number(r.h));
+    ot += '\n';
   }
-  close(xv);
-  close(st);
-  close(ot);
+  for (const auto& [name, text] :
+       {std::pair{"_xv.dat", &xv}, {"_state.dat", &st}, {"_other.dat", &ot}}) {
+    AtomicFile f(dir / (prefix + name));
+    f.write(*text);
+    f.commit();
+  }
 }
 
 }  // namespace armando::app::legacy

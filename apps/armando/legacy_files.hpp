@@ -72,8 +72,8 @@ struct ParticleSetFiles {
 ParticleSetFiles read_particle_set(const std::filesystem::path& dir, const std::string& prefix,
                                    long first_index, int dim, std::vector<std::string>& notes);
 
-// Write a set in the same layout (exact_number, so a round trip reproduces every value). RunError
-// on failure.
+// Write a set in the same layout (exact_number, so a round trip reproduces every value),
+// each file atomically. RunError on failure.
 void write_particle_set(const std::filesystem::path& dir, const std::string& prefix,
                         const ParticleSetFiles& set);
 

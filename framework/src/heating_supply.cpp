@@ -4,8 +4,8 @@
 
 #include <string>
 
+#include "armando/build_model.hpp"
 #include "armando/error.hpp"
-#include "build_model.hpp"
 
 namespace armando {
 

@@ -1,6 +1,7 @@
 #include "armando/model_check.hpp"
 
 #include "armando/boundary.hpp"
+#include "armando/build_model.hpp"
 #include "armando/density.hpp"
 #include "armando/eos.hpp"
 #include "armando/integrator.hpp"
@@ -10,7 +11,6 @@
 #include "armando/source.hpp"
 #include "armando/term.hpp"
 #include "armando/writer.hpp"
-#include "build_model.hpp"
 
 namespace armando {
 

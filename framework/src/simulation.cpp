@@ -12,6 +12,7 @@
 #include <set>
 #include <sstream>
 
+#include "armando/build_model.hpp"
 #include "armando/heating_supply.hpp"
 #include "armando/io/atomic_file.hpp"
 #include "armando/io/checkpoint.hpp"
@@ -22,7 +23,6 @@
 #include "armando/run_log.hpp"
 #include "armando/setup.hpp"
 #include "armando/temperature.hpp"
-#include "build_model.hpp"
 #include "restart_check.hpp"
 
 namespace armando {
@@ -118,7 +118,8 @@ Simulation::Simulation(const Case& c, Registry& reg, const RunOptions& opt) : ca
   checkpoint_every_ = c.output.integer("checkpoint_every");
 
   std::set<std::string> restored_fields;
-  if (!opt.restart.empty() && is_snapshot_file(opt.restart)) {
+  const bool from_snapshot = !opt.restart.empty() && is_snapshot_file(opt.restart);
+  if (from_snapshot) {
     SnapshotRestart r = read_restart_snapshot(opt.restart, c.material_names());
     ps_ = std::move(r.particles);
     if (ps_.dim != c.dim)
@@ -163,7 +164,7 @@ Simulation::Simulation(const Case& c, Registry& reg, const RunOptions& opt) : ca
   integrator_->register_fields(ps_);
   // A snapshot restart starts the integrator afresh (warned above); a checkpoint must hold
   // every field the models keep.
-  if (!opt.restart.empty() && !is_snapshot_file(opt.restart))
+  if (!opt.restart.empty() && !from_snapshot)
     verify_restored_fields(opt.restart, restored_fields, ps_, opt.restart_anyway);
   if (has_temperature(c.materials)) add_temperature_fields(ps_);
   for (std::size_t i = 0; i < ps_.n_real; ++i)

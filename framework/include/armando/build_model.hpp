@@ -1,6 +1,6 @@
-// Building one model of a case through the registry (the simulation, `armando check`): its
-// context from the case, and its errors reported at the model's place in the case file, so
-// that `check` rejects exactly what the run rejects, in the same words.
+// Building one model of a case through the registry (the simulation, `armando check`,
+// export-legacy): its context from the case, and its errors reported at the model's place in
+// the case file, so that `check` rejects exactly what the run rejects, in the same words.
 #pragma once
 
 #include <exception>
