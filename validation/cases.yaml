@@ -1,32 +1,90 @@
-# Validation cases for validation/report.py.  Paths are relative to the repository root.
-# In run and args these are replaced: {armando} the executable (--armando), {config} the
-# case file, {out} the case's run folder (REPORT/runs/<name>), {csv} the snapshot found
-# with the glob `snapshot` inside {out} (last match in sorted order), {json} and {plot}
-# the comparison outputs (REPORT/<name>/metrics.json, REPORT/<name>/<name>.png).
+# The validation suite run by `armando validate` (format: validation/README.md, "The suite
+# file"). Paths: absolute, else beside this file, else under the armando root (the source
+# tree, or share/armando when installed). Placeholders in run, args: {armando} {config}
+# {out} (the run folder) {csv} (last match of `snapshot` in {out}) {json} {plot} {summary}
+# {root} {name}. Without `run`, a case runs
+#   {armando} run {config} --output {out} --overwrite --summary-json {summary} --quiet
+# plus --set for each entry of `set` (the case's, then its variant's). --quick uses each
+# case's `quick:` overrides (quick: false leaves it out), the full suite its `full:` ones.
 cases:
   - name: sod
     description: >
       Liu & Liu (2003) shock tube: 400 particles on [-0.6, 0.6] (ends closed by 40 wall
       particles), rho 1 / 0.25, p 1 / 0.1795, gamma 1.4, dt 0.005, 40 steps (t = 0.2),
-      signal-velocity viscosity; exact Riemann solution (Toro ch. 4).
+      signal-velocity viscosity; exact Riemann solution (Toro ch. 4). Error: mean
+      |rho - rho_exact| over -0.4 <= x <= 0.4.
     config: configs/sod.yaml
-    run: ["{armando}", "run", "{config}", "--output", "{out}", "--overwrite"]
-    snapshot: "*_000040.csv"        # step 40 = t 0.2, whatever the case is called
+    snapshot: "*_000040.csv"        # step 40 = t 0.2
     compare: validation/sod/compare_sod.py
     args: ["{csv}", "--t", "0.2", "--max-mean-rho-error", "1.2e-2",
            "--json", "{json}", "--plot", "{plot}", "--case", "sod"]
+    tolerance: >-
+      Liu & Liu's (2003) own SPH code gives a mean |rho - rho_exact| of 1.6e-2 on this tube
+      (400 particles, dt 0.005); 1.2e-2 asks for better than the book.
+    quick: {}                       # the book's 400 particles already take a second
+    # Halving dx (and h, dt with it) on both sides: 240, 440, 840 particles. A consistent
+    # scheme converges at most at first order in L1 across a shock and a contact (LeVeque
+    # 2002, ch. 8); below 0.5 the scheme is not converging.
+    convergence:
+      metric: mean_abs_rho_error
+      resolution: dx (left state)
+      min_order: 0.5
+      quick: true
+      levels:
+        - dx: 0.00375
+          snapshot: "*_000020.csv"
+          set: ["particles.0.dx=0.00375", "particles.0.h=0.03",
+                "particles.1.min=[0.015]", "particles.1.dx=0.015", "particles.1.h=0.03",
+                "particles.2.min=[-0.72]", "particles.2.dx=0.00375", "particles.2.h=0.03",
+                "particles.3.min=[0.615]", "particles.3.max=[0.724]", "particles.3.dx=0.015",
+                "particles.3.h=0.03", "time.dt=0.01", "time.steps=20", "output.writers.0.every=20"]
+        - dx: 0.001875                # the case itself
+        - dx: 0.0009375
+          snapshot: "*_000080.csv"
+          set: ["particles.0.dx=0.0009375", "particles.0.h=0.0075",
+                "particles.1.min=[0.00375]", "particles.1.dx=0.00375", "particles.1.h=0.0075",
+                "particles.2.min=[-0.63]", "particles.2.dx=0.0009375", "particles.2.h=0.0075",
+                "particles.3.min=[0.60375]", "particles.3.max=[0.633]", "particles.3.dx=0.00375",
+                "particles.3.h=0.0075", "time.dt=0.0025", "time.steps=80",
+                "output.writers.0.every=80"]
 
   - name: sedov2d
     description: >
       Cylindrical Sedov-Taylor blast: E = 1 per unit depth in a uniform gas rho0 = 1,
-      gamma 1.4, t = 0.1 (R = 0.3175); shock radius within 5 %.
+      gamma 1.4, t = 0.1 (R = 0.3175), a gas disc of radius 0.5; full dx 0.01 (7,860
+      particles, 2,000 steps), quick dx 0.02 (1,000 steps). Shock radius from the peak of the
+      binned density; the density profile error inside R is recorded.
     config: configs/sedov_2d.yaml
-    run: ["{armando}", "run", "{config}", "--output", "{out}", "--overwrite"]
-    snapshot: "*.csv"               # the last snapshot (t = 0.1)
+    snapshot: "*_002000.csv"
     compare: validation/sedov/compare_sedov.py
     args: ["{csv}", "--t", "0.1", "--E", "1.0", "--rho0", "1.0", "--gamma", "1.4", "--dim", "2",
            "--max-shock-radius-error", "0.05",
            "--json", "{json}", "--plot", "{plot}", "--case", "sedov2d"]
+    tolerance: >-
+      SPH blast-wave tests place the shock at the self-similar radius to within a few per
+      cent while the smoothed shell stays below the exact peak 6 rho0 (e.g. Rosswog 2009,
+      Springel 2010); 5 % on R.
+    quick:
+      snapshot: "*_001000.csv"
+      set: ["particles.0.dx=0.02", "particles.0.heat_sigma=0.02",
+            "particles.0.heat_peak_e=397.8873577", "time.dt=1.0e-4", "time.steps=1000",
+            "output.writers.0.every=1000"]
+    # sigma = dx keeps the lattice sum of the deposit at E (configs/sedov_2d.yaml); dt ~ dx.
+    convergence:
+      metric: mean_density_profile_error
+      resolution: dx
+      levels:
+        - dx: 0.04
+          snapshot: "*_000500.csv"
+          set: ["particles.0.dx=0.04", "particles.0.heat_sigma=0.04",
+                "particles.0.heat_peak_e=99.47183943", "time.dt=2.0e-4", "time.steps=500",
+                "output.writers.0.every=500"]
+        - dx: 0.02
+          snapshot: "*_001000.csv"
+          set: ["particles.0.dx=0.02", "particles.0.heat_sigma=0.02",
+                "particles.0.heat_peak_e=397.8873577", "time.dt=1.0e-4", "time.steps=1000",
+                "output.writers.0.every=1000"]
+        - dx: 0.01                    # the case itself
 
   - name: thermal_shock_1d
     description: >
@@ -34,8 +92,98 @@ cases:
       at rest splits into two pulses of half the Gamma0 rho0 e amplitude (within 5 %),
       moving at c + u of the isentrope (within 1 %), with u = p/(rho c) (within 5 %).
     config: configs/thermal_shock_1d.yaml
-    run: ["{armando}", "run", "{config}", "--output", "{out}"]
     snapshot: "*_001000.csv"
     compare: validation/thermal_shock/compare_thermal_shock.py
     args: ["{out}/thermal_shock_1d_000500.csv", "{csv}", "--t", "5e-6", "1e-5",
            "--json", "{json}", "--plot", "{plot}", "--case", "thermal_shock_1d"]
+    tolerance: >-
+      Exact in linear acoustics (p = Gamma0 rho0 e splitting into two halves at c + u);
+      SPH resolves a pulse of 20 particles per sigma to about 1 % in amplitude and speed
+      (the 2008 ARMANDO note's thermal-shock runs), hence 5 % on amplitudes, 1 % on speed.
+    # 1,200 particles are too few to share among threads on busy cores.
+    env: {OMP_NUM_THREADS: "1"}
+    quick: {}
+
+  - name: thermal_shock_fluka
+    description: >
+      Thermal shock from a FLUKA USRBIN binning: a confined mercury column heated over
+      |x| < 1 cm by 100 J/kg in 0.1 us; core pressure Gamma0 rho0 de at 1 us, two p0/2 waves
+      at c0 at 10 us.
+    config: configs/thermal_shock_fluka_1d.yaml
+    snapshot: "*_000500.csv"
+    compare: validation/thermal_shock_fluka/compare_thermal_shock_fluka.py
+    args: ["{out}/thermal_shock_fluka_000050.csv", "{csv}", "--t-early", "1e-6", "--t-late", "1e-5",
+           "--t-deposit", "1e-7", "--de", "100", "--a", "0.01", "--h", "1.3e-4",
+           "--tolerance", "0.05", "--json", "{json}", "--plot", "{plot}",
+           "--case", "thermal_shock_fluka"]
+    tolerance: >-
+      Exact in linear acoustics (p0 = Gamma0 rho0 de, two p0/2 waves at c0); a consistent
+      SPH scheme with 100 particles across the slab reproduces plateau and speed to a few
+      per cent, so 5 % each.
+    env: {OMP_NUM_THREADS: "1"}
+    quick: {}
+
+  - name: dam_break_ghost
+    description: >
+      2D dam break, Martin & Moyce (1952) n^2 = 2: a water column a = 0.2 m wide, 2a high,
+      released in a 1 m tank with ghost walls and a repulsive backstop; surge front Z = x/a
+      against T = t sqrt(2g/a). Full dx 5 mm (3,200 particles, 10,000 steps), quick dx 10 mm.
+    config: configs/dam_break_2d_ghost.yaml
+    snapshot: "*.csv"
+    compare: validation/dam_break/compare_front.py
+    args: ["{out}", "--labels", "ghost walls", "--dt", "4e-5", "--dx", "0.005", "--tol", "0.3",
+           "--json", "{json}", "--png", "{plot}", "--case", "dam_break_ghost"]
+    tolerance: >-
+      SPH and mesh solutions lead the Martin & Moyce front by up to about 10 % of Z
+      (the experiment's gate opens in finite time; e.g. Koshizuka & Oka 1996, Colagrossi &
+      Landrini 2003): 0.3 on |Z - Z_exp| (10 % of Z = 3 at the last points).
+    quick:
+      args: ["{out}", "--labels", "ghost walls", "--dt", "8e-5", "--dx", "0.01", "--tol", "0.3",
+             "--json", "{json}", "--png", "{plot}", "--case", "dam_break_ghost"]
+      set: ["particles.0.dx=0.01", "boundaries.1.r0=0.005", "time.dt=8.0e-5",
+            "output.writers.0.every=125"]
+
+  - name: dam_break_fixed
+    description: >
+      The same dam break with three layers of fixed wall particles instead of ghost walls.
+    config: configs/dam_break_2d_fixed.yaml
+    snapshot: "*.csv"
+    compare: validation/dam_break/compare_front.py
+    args: ["{out}", "--labels", "fixed particles", "--dt", "4e-5", "--dx", "0.005", "--tol", "0.3",
+           "--json", "{json}", "--png", "{plot}", "--case", "dam_break_fixed"]
+    tolerance: >-
+      SPH and mesh solutions lead the Martin & Moyce front by up to about 10 % of Z
+      (the experiment's gate opens in finite time; e.g. Koshizuka & Oka 1996, Colagrossi &
+      Landrini 2003): 0.3 on |Z - Z_exp| (10 % of Z = 3 at the last points).
+    quick:
+      args: ["{out}", "--labels", "fixed particles", "--dt", "8e-5", "--dx", "0.01", "--tol", "0.3",
+             "--json", "{json}", "--png", "{plot}", "--case", "dam_break_fixed"]
+      set: ["particles.0.dx=0.01",
+            "particles.1.min=[-0.03, -0.03]", "particles.1.max=[1.03, 0]", "particles.1.dx=0.01",
+            "particles.2.min=[-0.03, 0]", "particles.2.dx=0.01",
+            "particles.3.max=[1.03, 0.6]", "particles.3.dx=0.01",
+            "time.dt=8.0e-5", "output.writers.0.every=125"]
+
+  - name: cavity_re100
+    description: >
+      Shear-driven cavity at Re = 100: a unit square under a lid sliding at U = 1, no-slip
+      ghost walls, laminar viscosity, summation density; centre-line velocities against
+      Ghia, Ghia & Shin (1982). Full 40 x 40 particles to t = 20 L/U; quick 20 x 20 to 5 L/U.
+    config: configs/cavity_re100_2d.yaml
+    snapshot: "*.csv"
+    compare: validation/cavity/compare_cavity.py
+    args: ["{csv}", "--dx", "0.025", "--tol", "0.05", "--json", "{json}", "--png", "{plot}",
+           "--case", "cavity_re100"]
+    tolerance: >-
+      Weakly compressible SPH with no-slip wall models matches Ghia's centre-line velocities
+      at Re = 100 to within a few per cent of U (e.g. Adami, Hu & Adams 2012): 0.05 U.
+    expected: fail
+    known_issue: >-
+      The flow is noisy (about 0.1 U particle to particle) and v on the horizontal centre
+      line misses Ghia by up to 0.26 U (validation/README.md, cavity_re100); it needs a
+      quieter scheme (density diffusion, particle shifting) or a finer resolution.
+    quick:
+      args: ["{csv}", "--dx", "0.05", "--tol", "0.05", "--json", "{json}", "--png", "{plot}",
+             "--case", "cavity_re100"]
+      set: ["particles.0.dx=0.05", "time.dt=1.4e-3", "time.end_time=5.0",
+            "output.writers.0.every=1000"]

@@ -13,4 +13,5 @@ int cmd_spray(int argc, char** argv);
 int cmd_import_legacy(int argc, char** argv);
 int cmd_export_legacy(int argc, char** argv);
 int cmd_inspect(int argc, char** argv);
+int cmd_validate(int argc, char** argv);
 }  // namespace armando::app

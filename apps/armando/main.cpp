@@ -23,6 +23,7 @@ void usage(std::FILE* f) {
                "  import-legacy DIR -o NEW_DIR   convert an old input.sph case folder\n"
                "  export-legacy CASE.yaml -o DIR write a case as an old case folder\n"
                "  inspect fluka FILE  header, geometry, extremes and values of a USRBIN file\n"
+               "  validate [CASE...]  run the validation suite, write its report (--quick)\n"
                "\n"
                "  --version           print the version\n"
                "exit codes: 0 ok, 1 run failed, 2 bad input\n");
@@ -57,14 +58,15 @@ int main(int argc, char** argv) {
                       {"spray", cmd_spray},
                       {"import-legacy", cmd_import_legacy},
                       {"export-legacy", cmd_export_legacy},
-                      {"inspect", cmd_inspect}};
+                      {"inspect", cmd_inspect},
+                      {"validate", cmd_validate}};
   for (const auto& s : subs)
     if (cmd == s.name) return s.fn(argc - 1, argv + 1);
   std::string msg = "unknown command '" + cmd + "'";
   if (cmd == "-r" || cmd.rfind("--", 0) == 0) msg = "options come after the command";
   std::fprintf(stderr,
                "armando: error: %s; commands: run, check, plugins, describe, eos, spray, "
-               "import-legacy, export-legacy, inspect\n",
+               "import-legacy, export-legacy, inspect, validate\n",
                msg.c_str());
   return exit_bad_input;
 }

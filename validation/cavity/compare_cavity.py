@@ -11,12 +11,13 @@ walls (coordinate 0 or 1) are skipped. Exit 1 when the largest error exceeds --t
 """
 import argparse
 import csv
-import json
 import math
 import os
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.dirname(HERE))
+from common import metrics as mx  # noqa: E402
 
 
 def read_ghia(path):
@@ -61,8 +62,9 @@ def main():
     ap.add_argument("--dx", type=float, default=0.025)
     ap.add_argument("--tol", type=float, default=0.05, help="largest |error| / U")
     ap.add_argument("--ghia", default=os.path.join(HERE, "ghia_1982_re100.csv"))
-    ap.add_argument("--png")
-    ap.add_argument("--json")
+    ap.add_argument("--png", "--plot", dest="png")
+    ap.add_argument("--json", help="metrics in the layout of validation/common/metrics.py")
+    ap.add_argument("--case", default="cavity_re100")
     a = ap.parse_args()
     ghia = read_ghia(a.ghia)
     pts = read_snapshot(a.snapshot)
@@ -80,9 +82,6 @@ def main():
             out[line].append({"coord": c, "ghia": ref, "sph": sph, "error": err})
             print(f"{line} at {c:.4f}: SPH {sph:+.4f}  Ghia {ref:+.4f}  |error| {err:.4f} U")
     print(f"largest error {worst:.4f} U (tolerance {a.tol} U)")
-    if a.json:
-        with open(a.json, "w") as fh:
-            json.dump({"worst": worst, "tol": a.tol, "points": out}, fh, indent=1)
     if a.png:
         import matplotlib
         matplotlib.use("Agg")
@@ -97,7 +96,17 @@ def main():
             ax[k].grid(alpha=0.3)
             ax[k].legend()
         fig.tight_layout()
-        fig.savefig(a.png, dpi=120)
+        fig.savefig(a.png, dpi=100)
+    if a.json:
+        metrics = {"max_abs_velocity_error": worst}
+        for line in ("u", "v"):
+            errs = [p["error"] for p in out[line] if math.isfinite(p["error"])]
+            metrics["max_abs_%s_error" % line] = max(errs) if errs else math.nan
+            metrics["mean_abs_%s_error" % line] = sum(errs) / len(errs) if errs else math.nan
+        worst_all = worst if all(math.isfinite(p["error"]) for l in out.values() for p in l) else math.nan
+        mx.write(a.json, a.case, os.path.abspath(__file__), a.snapshot,
+                 {"U": a.U, "L": a.L, "dx": a.dx, "tol": a.tol}, metrics,
+                 [mx.check("max_abs_velocity_error", worst_all, a.tol)], [a.png] if a.png else [])
     return 0 if worst <= a.tol else 1
 
 

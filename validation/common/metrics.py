@@ -1,4 +1,4 @@
-"""The JSON layout every compare script writes, read back by validation/report.py.
+"""The JSON layout every compare script writes, read back by validation/validate.py.
 
 {
   "case": "sod", "script": "...", "input": "path.csv",

@@ -13,13 +13,14 @@ run's largest |Z_SPH - Z_exp| over the points exceeds --tol.
 import argparse
 import csv
 import glob
-import json
 import math
 import os
 import re
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.dirname(HERE))
+from common import metrics as mx  # noqa: E402
 
 
 def read_points(path):
@@ -61,8 +62,9 @@ def main():
     ap.add_argument("--g", type=float, default=9.81)
     ap.add_argument("--tol", type=float, default=0.3, help="largest |Z - Z_exp|")
     ap.add_argument("--data", default=os.path.join(HERE, "martin_moyce_1952.csv"))
-    ap.add_argument("--png")
-    ap.add_argument("--json")
+    ap.add_argument("--png", "--plot", dest="png")
+    ap.add_argument("--json", help="metrics in the layout of validation/common/metrics.py")
+    ap.add_argument("--case", default="dam_break")
     a = ap.parse_args()
     labels = a.labels or [os.path.basename(d.rstrip("/")) for d in a.outdirs]
     data = read_points(a.data)
@@ -79,9 +81,6 @@ def main():
         print(f"{lab}: {len(errs)} points, largest |Z - Z_exp| = {worst:.3f}, "
               f"mean Z - Z_exp = {mean:+.3f}")
         ok = ok and errs and worst <= a.tol
-    if a.json:
-        with open(a.json, "w") as fh:
-            json.dump(result, fh, indent=1)
     if a.png:
         import matplotlib
         matplotlib.use("Agg")
@@ -95,7 +94,17 @@ def main():
         ax.grid(alpha=0.3)
         ax.legend()
         fig.tight_layout()
-        fig.savefig(a.png, dpi=120)
+        fig.savefig(a.png, dpi=100)
+    if a.json:
+        metrics, checks = {}, []
+        for lab, r in result.items():
+            key = lab.replace(" ", "_")
+            metrics.update({key + "_max_abs_Z_error": r["worst"], key + "_mean_Z_lead": r["mean_lead"],
+                            key + "_points": r["points"]})
+            checks.append(mx.check(key + "_max_abs_Z_error", r["worst"] if r["points"] else math.nan, a.tol))
+        mx.write(a.json, a.case, os.path.abspath(__file__), a.outdirs[0],
+                 {"dt": a.dt, "dx": a.dx, "a": a.a, "g": a.g, "tol": a.tol}, metrics, checks,
+                 [a.png] if a.png else [])
     return 0 if ok else 1
 
 

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Self-test of the comparison scripts and the report generator without the solver:
+"""Self-test of the comparison scripts without the solver:
 fake snapshots are made from the exact solutions (plus small noise) and from
 deliberately wrong ones, and the exit codes are checked."""
 import json
@@ -162,57 +162,6 @@ class CompareSedov(unittest.TestCase):
         common = ["--t", "0.1", "--E", "1", "--rho0", "1", "--dim", "2", "--nbins", "60"]
         self.assertEqual(run(script, csv, "--centre", "0", "0", *common).returncode, 0)
         self.assertEqual(run(script, csv, "--centre", "0.05", "0", *common).returncode, 1)
-
-
-MOCK_ARMANDO = r'''#!%s
-# Stand-in for `armando run CASE --output DIR`: writes the exact Sod solution.
-import json, os, sys
-sys.path.insert(0, %r)
-from selftest.test_compare_scripts import fake_sod, load_json
-cfg = load_json(sys.argv[2])
-out = sys.argv[sys.argv.index("--output") + 1]
-os.makedirs(out, exist_ok=True)
-fake_sod(os.path.join(out, "sod_000040.csv"), shift=cfg.get("shift", 0.0), noise=0.003)
-print("mock armando: wrote", out)
-'''
-
-
-class Report(unittest.TestCase):
-    def test_report_runs_and_marks_missing(self):
-        with tempfile.TemporaryDirectory() as d:
-            mock = os.path.join(d, "armando")
-            with open(mock, "w") as fh:
-                fh.write(MOCK_ARMANDO % (PY, VAL))
-            os.chmod(mock, 0o755)
-            good, bad = os.path.join(d, "good.json"), os.path.join(d, "bad.json")
-            dump_json({"shift": 0.0}, good)
-            dump_json({"shift": 0.05}, bad)
-            sod_args = ["{csv}", "--t", "0.2", "--json", "{json}", "--plot", "{plot}"]
-            cases = {"cases": [
-                {"name": "sod", "config": good, "run": ["{armando}", "run", "{config}", "--output", "{out}"],
-                 "snapshot": "sod_*.csv", "compare": "validation/sod/compare_sod.py", "args": sod_args},
-                {"name": "sod_shifted", "config": bad,
-                 "run": ["{armando}", "run", "{config}", "--output", "{out}"],
-                 "snapshot": "sod_*.csv", "compare": "validation/sod/compare_sod.py", "args": sod_args},
-                {"name": "missing", "config": os.path.join(d, "nope.yaml"), "run": ["{armando}"],
-                 "snapshot": "*.csv", "compare": "validation/sod/compare_sod.py", "args": sod_args},
-            ]}
-            cl = os.path.join(d, "cases.json")
-            dump_json(cases, cl)
-            out = os.path.join(d, "report")
-            pr = run(os.path.join(VAL, "report.py"), "--cases", cl, "--out", out, "--armando", mock)
-            self.assertEqual(pr.returncode, 1, pr.stdout + pr.stderr)  # sod_shifted fails
-            summary = load_json(os.path.join(out, "summary.json"))
-            status = {c["name"]: c["status"] for c in summary["cases"]}
-            self.assertEqual(status, {"sod": "pass", "sod_shifted": "fail", "missing": "not run"})
-            with open(os.path.join(out, "index.html")) as fh:
-                page = fh.read()
-            self.assertIn("not run", page)
-            self.assertIn("data:image/png;base64", page)
-            self.assertTrue(os.path.exists(os.path.join(out, "index.md")))
-            # second pass: compare existing outputs only, one case
-            pr = run(os.path.join(VAL, "report.py"), "--cases", cl, "--out", out, "--case", "sod")
-            self.assertEqual(pr.returncode, 0, pr.stdout + pr.stderr)
 
 
 if __name__ == "__main__":

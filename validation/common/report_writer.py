@@ -1,0 +1,110 @@
+"""DIR/summary.json and DIR/index.html of a validation run (validation/validate.py).
+
+summary.json: {"cases": [{"name", "passed", "metrics", "tolerance", "wall_s", "particles",
+...}], plus the run's version, variant, command and time}.  index.html links the plots
+(DIR/<case>/*.png), so the folder is the report; both are written atomically."""
+import html
+import json
+import os
+
+
+def _atomic(path, text):
+    tmp = path + ".tmp"
+    with open(tmp, "w", encoding="utf-8") as fh:
+        fh.write(text)
+    os.replace(tmp, path)
+
+
+def fmt(v):
+    if v is None:
+        return "-"
+    if isinstance(v, float):
+        return "%.4g" % v
+    return str(v)
+
+
+COLOUR = {"pass": "#d4edda", "fail": "#f8d7da", "error": "#f8d7da", "run failed": "#f8d7da",
+          "expected fail": "#fff3cd", "unexpected pass": "#cce5ff"}
+
+
+def _e(s):
+    return html.escape(str(s))
+
+
+def _status(r):
+    st = r["status"]
+    text = {"pass": "pass", "fail": "FAIL", "error": "ERROR", "run failed": "RUN FAILED",
+            "expected fail": "fail (known issue)", "unexpected pass": "pass (known issue fixed?)"}.get(st, st)
+    return "<td style='background:%s'>%s</td>" % (COLOUR.get(st, "#fff"), _e(text))
+
+
+def _case_html(r):
+    h = ["<h2 id='%s'>%s</h2>" % (_e(r["name"]), _e(r["name"])),
+         "<table><tr><th>result</th>%s</tr>" % _status(r)]
+    if r["reason"]:
+        h.append("<tr><th>reason</th><td>%s</td></tr>" % _e(r["reason"]))
+    if r["expected"] == "fail":
+        h.append("<tr><th>known issue</th><td>%s</td></tr>" % _e(r["known_issue"]))
+    h.append("<tr><th>tolerance</th><td>%s</td></tr>" % _e(r["tolerance"]["justification"]))
+    h.append("<tr><th>variant</th><td>%s</td></tr>" % _e(r["variant"]))
+    h.append("<tr><th>particles</th><td>%s</td></tr>" % fmt(r["particles"]))
+    h.append("<tr><th>time</th><td>%s s (run %s s)</td></tr></table>" % (fmt(r["wall_s"]), fmt(r["run_s"])))
+    h.append("<p>%s</p>" % _e(r["description"]))
+    if r["checks"]:
+        h.append("<table><tr><th>check</th><th>value</th><th>tolerance</th><th>result</th></tr>")
+        for c in r["checks"]:
+            h.append("<tr><td>%s</td><td>%s</td><td>%s</td><td style='background:%s'>%s</td></tr>"
+                     % (_e(c["metric"]), fmt(c["value"]), fmt(c["tolerance"]),
+                        COLOUR["pass" if c["pass"] else "fail"], "pass" if c["pass"] else "FAIL"))
+        h.append("</table>")
+    if r["metrics"]:
+        h.append("<details><summary>all metrics (error norms)</summary><table>" +
+                 "".join("<tr><td>%s</td><td>%s</td></tr>" % (_e(k), fmt(v)) for k, v in r["metrics"].items())
+                 + "</table></details>")
+    conv = r.get("convergence")
+    if conv:
+        h.append("<h3>convergence of %s</h3><table><tr><th>%s</th><th>%s</th><th>particles</th>"
+                 "<th>run s</th><th>status</th></tr>" % (_e(conv["metric"]), _e(conv["resolution"]),
+                                                          _e(conv["metric"])))
+        for lev in conv["levels"]:
+            h.append("<tr><td>%s</td><td>%s</td><td>%s</td><td>%s</td><td>%s</td></tr>"
+                     % (fmt(lev["dx"]), fmt(lev["value"]), fmt(lev["particles"]), fmt(lev["run_s"]),
+                        _e(lev["status"] + (": " + lev["reason"] if lev["reason"] else ""))))
+        h.append("</table><p>observed order (least squares): <b>%s</b>; pairwise: %s%s</p>"
+                 % (fmt(conv["order"]), ", ".join(fmt(p) for p in conv["pairwise_orders"]),
+                    "; required &ge; %s" % fmt(conv["min_order"]) if conv.get("min_order") is not None else ""))
+    for p in r["plots"]:
+        h.append("<p><a href='%s'><img alt='%s' src='%s'></a></p>" % (_e(p), _e(r["name"]), _e(p)))
+    h.append("<details><summary>case text</summary><pre>%s</pre></details>" % _e(r["case_text"]))
+    h.append("<details><summary>commands</summary><pre>%s\n%s</pre></details>"
+             % (_e(r["run_command"]), _e(r["compare_command"])))
+    if r["log"]:
+        h.append("<details><summary>log (end)</summary><pre>%s</pre></details>" % _e(r["log"]))
+    return "\n".join(h)
+
+
+def write(out_dir, info, records):
+    doc = dict(info, passed=all(r["passed"] or r["expected"] == "fail" for r in records), cases=records)
+    _atomic(os.path.join(out_dir, "summary.json"), json.dumps(doc, indent=2, allow_nan=True) + "\n")
+    h = ["<!doctype html><html><head><meta charset='utf-8'><title>armando validation</title>",
+         "<style>body{font-family:sans-serif;margin:2em;max-width:1200px}table{border-collapse:collapse;"
+         "margin:0.5em 0}td,th{border:1px solid #bbb;padding:3px 8px;text-align:left;vertical-align:top}"
+         "pre{background:#f5f5f5;padding:6px;overflow-x:auto}img{max-width:100%}</style></head><body>",
+         "<h1>armando validation report</h1>",
+         "<p>%s &middot; %s suite &middot; %s &middot; %d case(s) in %s s (%d at a time)<br>suite "
+         "<code>%s</code><br><code>%s</code></p>"
+         % (_e(info["version"]), _e(info["variant"]), _e(info["generated"]), len(records),
+            fmt(info["wall_s"]), info["jobs"], _e(info["suite"]), _e(info["command"])),
+         "<table><tr><th>case</th><th>result</th><th>checks (value / tolerance)</th><th>particles</th>"
+         "<th>time s</th></tr>"]
+    for r in records:
+        checks = "<br>".join("%s %s / %s" % (_e(c["metric"]), fmt(c["value"]), fmt(c["tolerance"]))
+                             for c in r["checks"]) or _e(r["reason"])
+        if r.get("convergence"):
+            checks += "<br>convergence order %s" % fmt(r["convergence"]["order"])
+        h.append("<tr><td><a href='#%s'>%s</a></td>%s<td>%s</td><td>%s</td><td>%s</td></tr>"
+                 % (_e(r["name"]), _e(r["name"]), _status(r), checks, fmt(r["particles"]), fmt(r["wall_s"])))
+    h.append("</table>")
+    h += [_case_html(r) for r in records]
+    h.append("</body></html>")
+    _atomic(os.path.join(out_dir, "index.html"), "\n".join(h) + "\n")
