@@ -71,7 +71,7 @@ cases:
             "output.writers.0.every=1000"]
     # sigma = dx keeps the lattice sum of the deposit at E (configs/sedov_2d.yaml); dt ~ dx.
     convergence:
-      metric: mean_density_profile_error
+      metric: [mean_density_profile_error, shock_radius_rel_error]
       resolution: dx
       levels:
         - dx: 0.04
@@ -179,9 +179,10 @@ cases:
       at Re = 100 to within a few per cent of U (e.g. Adami, Hu & Adams 2012): 0.05 U.
     expected: fail
     known_issue: >-
-      The flow is noisy (about 0.1 U particle to particle) and v on the horizontal centre
-      line misses Ghia by up to 0.26 U (validation/README.md, cavity_re100); it needs a
-      quieter scheme (density diffusion, particle shifting) or a finer resolution.
+      Not validated: run to t = 20 L/U (full) the fluid under the lid lags it (u = 0.13 U at
+      y = 0.98 L against Ghia's 0.84; largest error 0.80 U), at 8.4 L/U v missed by up to
+      0.26 U with noise of ~0.1 U (validation/README.md, cavity_re100); it needs a quieter
+      scheme (density diffusion, particle shifting) or a finer resolution.
     quick:
       args: ["{csv}", "--dx", "0.05", "--tol", "0.05", "--json", "{json}", "--png", "{plot}",
              "--case", "cavity_re100"]

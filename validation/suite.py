@@ -33,7 +33,7 @@ CASE_KEYS = {
 REQUIRED = ("name", "snapshot", "compare", "args", "tolerance")
 VARIANT_KEYS = ("set", "args", "snapshot", "run", "env", "timeout_s", "tolerance", "description")
 CONVERGENCE_KEYS = {
-    "metric": "the metric (a key of the comparison's metrics) whose convergence is measured",
+    "metric": "metric (a key of the comparison's metrics), or a list of them (the first is judged)",
     "resolution": "name of the resolution measure on the plot's axis (default dx)",
     "levels": "list of resolutions: dx: value plus overrides like a variant's",
     "min_order": "observed order below this fails the case (optional)",
@@ -211,6 +211,9 @@ class Suite:
                 if not isinstance(lev.get("dx"), (int, float)) or lev["dx"] <= 0:
                     raise self._err(lp, "%s, convergence level %d needs dx: a positive number" % (what, j + 1))
                 self._overrides(lp, lev, what)
+            m = conv["metric"]
+            if not (isinstance(m, str) or (isinstance(m, list) and m and all(isinstance(x, str) for x in m))):
+                raise self._err(cp + ("metric",), "%s: convergence metric must be a name or a list of names" % what)
             if "min_order" in conv and not isinstance(conv["min_order"], (int, float)):
                 raise self._err(cp + ("min_order",), "min_order must be a number")
 

@@ -203,6 +203,16 @@ def progress(k, n, job, lock):
         print(line, flush=True)
 
 
+def user_args(argv):
+    """The command line as typed: without the --armando, --root, --suite that armando adds."""
+    args = list(argv if argv is not None else sys.argv[1:])
+    for opt in ("--armando", "--root", "--suite"):
+        if opt in args[:6]:
+            i = args.index(opt)
+            del args[i:i + 2]
+    return args
+
+
 def version(a, root):
     v = ""
     try:
@@ -287,7 +297,7 @@ def main(argv=None):
         if mine:
             records.append(case_record(case, mine, suite, a))
     info = {"version": version(a, suite.root), "suite": suite.path, "variant": "quick" if a.quick else "full",
-            "jobs": a.jobs, "command": "armando validate " + " ".join(argv if argv is not None else sys.argv[1:]),
+            "jobs": a.jobs, "command": "armando validate " + " ".join(user_args(argv)),
             "wall_s": round(time.time() - t0, 1), "generated": time.strftime("%Y-%m-%d %H:%M:%S %Z")}
     report_writer.write(a.out, info, records)
     failed = [r["name"] for r in records if not r["passed"] and r["expected"] == "pass"]

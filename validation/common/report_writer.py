@@ -58,21 +58,25 @@ def _case_html(r):
                         COLOUR["pass" if c["pass"] else "fail"], "pass" if c["pass"] else "FAIL"))
         h.append("</table>")
     if r["metrics"]:
-        h.append("<details><summary>all metrics (error norms)</summary><table>" +
+        h.append("<details open><summary>metrics (error norms)</summary><table>" +
                  "".join("<tr><td>%s</td><td>%s</td></tr>" % (_e(k), fmt(v)) for k, v in r["metrics"].items())
                  + "</table></details>")
     conv = r.get("convergence")
     if conv:
-        h.append("<h3>convergence of %s</h3><table><tr><th>%s</th><th>%s</th><th>particles</th>"
-                 "<th>run s</th><th>status</th></tr>" % (_e(conv["metric"]), _e(conv["resolution"]),
-                                                          _e(conv["metric"])))
+        names = conv["metrics"]
+        h.append("<h3>convergence</h3><table><tr><th>%s</th>%s<th>particles</th><th>run s</th>"
+                 "<th>status</th></tr>" % (_e(conv["resolution"]), "".join("<th>%s</th>" % _e(m) for m in names)))
         for lev in conv["levels"]:
-            h.append("<tr><td>%s</td><td>%s</td><td>%s</td><td>%s</td><td>%s</td></tr>"
-                     % (fmt(lev["dx"]), fmt(lev["value"]), fmt(lev["particles"]), fmt(lev["run_s"]),
-                        _e(lev["status"] + (": " + lev["reason"] if lev["reason"] else ""))))
-        h.append("</table><p>observed order (least squares): <b>%s</b>; pairwise: %s%s</p>"
-                 % (fmt(conv["order"]), ", ".join(fmt(p) for p in conv["pairwise_orders"]),
-                    "; required &ge; %s" % fmt(conv["min_order"]) if conv.get("min_order") is not None else ""))
+            h.append("<tr><td>%s</td>%s<td>%s</td><td>%s</td><td>%s</td></tr>"
+                     % (fmt(lev["dx"]), "".join("<td>%s</td>" % fmt(lev["values"][m]) for m in names),
+                        fmt(lev["particles"]), fmt(lev["run_s"]),
+                        # A level's own checks are not the point; that it ran and compared is.
+                        _e("ok" if lev["status"] in ("pass", "fail") else lev["status"] + ": " + lev["reason"])))
+        h.append("<tr><th>observed order</th>%s<td colspan=3>least squares (pairwise)%s</td></tr></table>"
+                 % ("".join("<td><b>%s</b> (%s)</td>" % (fmt(conv["orders"][m]["order"]), ", ".join(
+                     fmt(p) for p in conv["orders"][m]["pairwise_orders"])) for m in names),
+                    "; %s must reach %s" % (_e(names[0]), fmt(conv["min_order"]))
+                    if conv.get("min_order") is not None else ""))
     for p in r["plots"]:
         h.append("<p><a href='%s'><img alt='%s' src='%s'></a></p>" % (_e(p), _e(r["name"]), _e(p)))
     h.append("<details><summary>case text</summary><pre>%s</pre></details>" % _e(r["case_text"]))
