@@ -22,13 +22,13 @@ set_tests_properties(validation_runner_selftest PROPERTIES LABELS validation-qui
                      ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg")
 
 # The quick suite through the real command: every case of validation/cases.yaml at its
-# quick resolution, one run at a time, compared and reported
-# (BUILD/validation-quick/suite/index.html). About a minute on two cores (validation/README.md). The full suite (sedov2d alone is 330 s) is
-# not a test: `armando validate` runs it on demand.
+# quick resolution, two runs at a time (ctest counts two processors for it), compared and
+# reported (BUILD/validation-quick/suite/index.html): 15-55 s on the two cores, 200 s at the
+# busiest (validation/README.md). The full suite is not a test: `armando validate` runs it.
 set(_vq "${CMAKE_BINARY_DIR}/validation-quick")
 set(_check ${ARMANDO_VALIDATION_PYTHON} "${CMAKE_CURRENT_LIST_DIR}/check_validate.py")
 add_test(NAME validation_quick_suite
-         COMMAND $<TARGET_FILE:armando> validate --quick --output "${_vq}/suite")
+         COMMAND $<TARGET_FILE:armando> validate --quick --jobs 2 --output "${_vq}/suite")
 # A broken model must fail the suite: the shock tube without its artificial viscosity
 # (signal_viscosity alpha = beta = 0, term 1 of configs/sod.yaml) rings at the shock and
 # misses the exact solution; validate exits 1 and marks the case failed.
@@ -59,3 +59,4 @@ set_tests_properties(validation_quick_suite validation_broken_model validation_b
                      validation_bad_suite_file validation_unknown_case validation_installed_suite
   PROPERTIES LABELS validation-quick TIMEOUT 600
              ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg;ARMANDO_PYTHON=${ARMANDO_VALIDATION_PYTHON}")
+set_tests_properties(validation_quick_suite PROPERTIES PROCESSORS 2)

@@ -15,10 +15,9 @@ ROOT = os.path.dirname(VAL)
 PY = sys.executable
 
 MOCK_ARMANDO = r'''#!%s
-# Stand-in for `armando run CASE --output DIR [--summary-json F] [--set shift=S]`.
+# Stand-in for `armando run CASE --output DIR [--summary-json F] [--set shift=S]`: the exact
+# Sod solution shifted by S, or (config "flat") a uniform rho = 1 + S, which needs no numpy.
 import json, os, sys
-sys.path.insert(0, %r)
-from selftest.test_compare_scripts import fake_sod
 if sys.argv[1] == "--version":
     print("armando mock"); sys.exit(0)
 a = sys.argv
@@ -31,9 +30,28 @@ if cfg.get("fail"):
     print("mock armando: run failed"); sys.exit(1)
 out = a[a.index("--output") + 1]
 os.makedirs(out, exist_ok=True)
-fake_sod(os.path.join(out, "sod_000040.csv"), shift=cfg.get("shift", 0.0))
+snap = os.path.join(out, "sod_000040.csv")
+if cfg.get("flat"):
+    with open(snap, "w") as fh:
+        fh.write("x,rho\n" + "".join("%%d,%%r\n" %% (i, 1 + cfg.get("shift", 0.0)) for i in range(3)))
+else:
+    sys.path.insert(0, %r)
+    from selftest.test_compare_scripts import fake_sod
+    fake_sod(snap, shift=cfg.get("shift", 0.0))
 if "--summary-json" in a:
     json.dump({"particles": 400}, open(a[a.index("--summary-json") + 1], "w"))
+'''
+
+# Comparison for the "flat" mock: error = mean |rho - 1| = the shift; tolerance 0.01.
+FLAT_COMPARE = r'''#!%s
+import csv, sys
+sys.path.insert(0, %r)
+from common import metrics as mx
+rows = list(csv.DictReader(open(sys.argv[1])))
+err = sum(abs(float(r["rho"]) - 1) for r in rows) / len(rows)
+doc = mx.write(sys.argv[2], "flat", __file__, sys.argv[1], {}, {"mean_abs_rho_error": err},
+               [mx.check("mean_abs_rho_error", err, 0.01)], [])
+sys.exit(0 if doc["pass"] else 1)
 '''
 
 SOD = '''    compare: validation/sod/compare_sod.py
@@ -41,7 +59,12 @@ SOD = '''    compare: validation/sod/compare_sod.py
     args: ["{csv}", "--t", "0.2", "--json", "{json}", "--plot", "{plot}"]
     tolerance: "test tolerance"
 '''
-FAST = SOD.replace(', "--plot", "{plot}"', "")  # no matplotlib: seconds less per comparison
+# The runner's logic without numpy or matplotlib in each run: a fraction of a second a case.
+FAST = '''    compare: flat_compare.py
+    snapshot: "sod_*.csv"
+    args: ["{csv}", "{json}"]
+    tolerance: "test tolerance"
+'''
 
 
 class Validate(unittest.TestCase):
@@ -52,7 +75,10 @@ class Validate(unittest.TestCase):
         with open(self.mock, "w") as fh:
             fh.write(MOCK_ARMANDO % (PY, VAL))
         os.chmod(self.mock, 0o755)
-        for name, cfg in (("good", {}), ("shifted", {"shift": 0.05}), ("broken", {"fail": 1})):
+        with open(os.path.join(self.d, "flat_compare.py"), "w") as fh:
+            fh.write(FLAT_COMPARE % (PY, VAL))
+        for name, cfg in (("good", {}), ("shifted", {"shift": 0.05}), ("broken", {"fail": 1}),
+                          ("flat", {"flat": 1})):
             with open(os.path.join(self.d, name + ".json"), "w") as fh:
                 json.dump(cfg, fh)
 
@@ -100,10 +126,13 @@ class Validate(unittest.TestCase):
             self.assertIn(s, page)
         self.assertEqual(len([l for l in pr.stdout.splitlines() if l.startswith("[")]), 4)
         # Only the known issue: exit 0.
-        self.assertEqual(self.validate(text.replace(SOD, FAST), "sod_known").returncode, 0)
+        known = "cases:\n  - name: k\n    config: flat.json\n    set: [shift=0.5]\n" + FAST + \
+            "    expected: fail\n    known_issue: a test\n"
+        self.assertEqual(self.validate(known).returncode, 0)
+        self.assertEqual(self.summary()["k"]["status"], "expected fail")
 
     def test_set_breaks_a_case(self):
-        text = "cases:\n  - name: sod\n    config: good.json\n" + FAST
+        text = "cases:\n  - name: sod\n    config: flat.json\n" + FAST
         self.assertEqual(self.validate(text).returncode, 0)
         pr = self.validate(text, "--set", "shift=0.05")
         self.assertEqual(pr.returncode, 1, pr.stdout + pr.stderr)
@@ -111,14 +140,14 @@ class Validate(unittest.TestCase):
 
     def test_convergence_order(self):
         levels = "".join('        - {dx: %s, set: ["shift=%s"]}\n' % (dx, dx / 4) for dx in (0.04, 0.02, 0.01))
-        text = ("cases:\n  - name: sod\n    config: good.json\n" + FAST +
+        text = ("cases:\n  - name: sod\n    config: flat.json\n" + FAST +
                 "    quick: {}\n    convergence:\n      metric: mean_abs_rho_error\n      min_order: 0.8\n"
                 "      levels:\n" + levels)
         pr = self.validate(text)
         self.assertEqual(pr.returncode, 0, pr.stdout + pr.stderr)
         conv = self.summary()["sod"]["convergence"]
         self.assertEqual([l["dx"] for l in conv["levels"]], [0.04, 0.02, 0.01])
-        self.assertAlmostEqual(conv["order"], 1.0, delta=0.1)  # error ~ shift ~ dx
+        self.assertAlmostEqual(conv["order"], 1.0, delta=1e-9)  # error = shift = dx / 4
         self.assertTrue(os.path.exists(os.path.join(self.out, "sod", "sod_convergence.png")))
         # Under --quick the study is left out unless it says quick: true.
         self.validate(text, "--quick")
