@@ -24,7 +24,7 @@ cases:
     quick: {}                       # the book's 400 particles already take a second
     # Halving dx (and h, dt with it) on both sides: 240, 440, 840 particles. A consistent
     # scheme converges at most at first order in L1 across a shock and a contact (LeVeque
-    # 2002, ch. 8); below 0.5 the scheme is not converging.
+    # 2002, Finite Volume Methods for Hyperbolic Problems); below 0.5 it is not converging.
     convergence:
       metric: mean_abs_rho_error
       resolution: dx (left state)
@@ -97,9 +97,10 @@ cases:
     args: ["{out}/thermal_shock_1d_000500.csv", "{csv}", "--t", "5e-6", "1e-5",
            "--json", "{json}", "--plot", "{plot}", "--case", "thermal_shock_1d"]
     tolerance: >-
-      Exact in linear acoustics (p = Gamma0 rho0 e splitting into two halves at c + u);
-      SPH resolves a pulse of 20 particles per sigma to about 1 % in amplitude and speed
-      (the 2008 ARMANDO note's thermal-shock runs), hence 5 % on amplitudes, 1 % on speed.
+      No published SPH figure for this test: the reference is exact (two pulses of half
+      Gamma0 rho0 e at c + u) and the limits, 5 % on amplitude and impedance and 1 % on speed,
+      are the discretisation error of a pulse at half this resolution (sigma = 10 dx: 0.5 %
+      and 1.1 %, validation/README.md), not fitted to this run.
     # 1,200 particles are too few to share among threads on busy cores.
     env: {OMP_NUM_THREADS: "1"}
     quick: {}
@@ -117,9 +118,9 @@ cases:
            "--tolerance", "0.05", "--json", "{json}", "--plot", "{plot}",
            "--case", "thermal_shock_fluka"]
     tolerance: >-
-      Exact in linear acoustics (p0 = Gamma0 rho0 de, two p0/2 waves at c0); a consistent
-      SPH scheme with 100 particles across the slab reproduces plateau and speed to a few
-      per cent, so 5 % each.
+      No published SPH figure for this test: linear acoustics is exact (p0 = Gamma0 rho0 de,
+      two p0/2 waves at c0); 5 % each allows the front smearing over ~2h (2.6 % of the 1 cm
+      half width) and the weak compression of the wave state.
     env: {OMP_NUM_THREADS: "1"}
     quick: {}
 
@@ -134,9 +135,9 @@ cases:
     args: ["{out}", "--labels", "ghost walls", "--dt", "4e-5", "--dx", "0.005", "--tol", "0.3",
            "--json", "{json}", "--png", "{plot}", "--case", "dam_break_ghost"]
     tolerance: >-
-      SPH and mesh solutions lead the Martin & Moyce front by up to about 10 % of Z
-      (the experiment's gate opens in finite time; e.g. Koshizuka & Oka 1996, Colagrossi &
-      Landrini 2003): 0.3 on |Z - Z_exp| (10 % of Z = 3 at the last points).
+      Particle methods put the surge front ahead of Martin & Moyce's points (Monaghan 1994,
+      Koshizuka & Oka 1996), which the experiment's finite gate opening explains: 0.3 on
+      |Z - Z_exp|, 10 % of Z = 3 at the last points.
     quick:
       args: ["{out}", "--labels", "ghost walls", "--dt", "8e-5", "--dx", "0.01", "--tol", "0.3",
              "--json", "{json}", "--png", "{plot}", "--case", "dam_break_ghost"]
@@ -152,9 +153,9 @@ cases:
     args: ["{out}", "--labels", "fixed particles", "--dt", "4e-5", "--dx", "0.005", "--tol", "0.3",
            "--json", "{json}", "--png", "{plot}", "--case", "dam_break_fixed"]
     tolerance: >-
-      SPH and mesh solutions lead the Martin & Moyce front by up to about 10 % of Z
-      (the experiment's gate opens in finite time; e.g. Koshizuka & Oka 1996, Colagrossi &
-      Landrini 2003): 0.3 on |Z - Z_exp| (10 % of Z = 3 at the last points).
+      Particle methods put the surge front ahead of Martin & Moyce's points (Monaghan 1994,
+      Koshizuka & Oka 1996), which the experiment's finite gate opening explains: 0.3 on
+      |Z - Z_exp|, 10 % of Z = 3 at the last points.
     quick:
       args: ["{out}", "--labels", "fixed particles", "--dt", "8e-5", "--dx", "0.01", "--tol", "0.3",
              "--json", "{json}", "--png", "{plot}", "--case", "dam_break_fixed"]

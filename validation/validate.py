@@ -264,7 +264,8 @@ def main(argv=None):
     os.makedirs(a.out, exist_ok=True)
     jobs = plan(suite, cases, a)
     if not jobs:
-        print("armando: error: no case of %s runs under --quick" % ", ".join(a.cases), file=sys.stderr)
+        print("armando: error: no case of %s runs under --quick (all are quick: false)"
+              % (", ".join(a.cases) or a.suite), file=sys.stderr)
         return 2
     t0 = time.time()
     print("armando validate: %d case(s), %d run(s), %s, %d at a time, report in %s"

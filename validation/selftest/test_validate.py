@@ -137,6 +137,13 @@ class Validate(unittest.TestCase):
         pr = self.validate(text, "--set", "shift=0.05")
         self.assertEqual(pr.returncode, 1, pr.stdout + pr.stderr)
         self.assertFalse(self.summary()["sod"]["passed"])
+        # full: overrides apply to the full suite only, quick: ones under --quick only.
+        text += "    full: {set: [shift=0.05]}\n    quick: {set: [shift=0.001]}\n"
+        self.assertEqual(self.validate(text).returncode, 1)
+        self.assertEqual(self.validate(text, "--quick").returncode, 0)
+        self.assertIn("shift=0.001", self.summary()["sod"]["set"])
+        self.assertEqual(self.validate(text.replace("quick: {set: [shift=0.001]}", "quick: false"),
+                                       "--quick").returncode, 2)  # no case left to run
 
     def test_convergence_order(self):
         levels = "".join('        - {dx: %s, set: ["shift=%s"]}\n' % (dx, dx / 4) for dx in (0.04, 0.02, 0.01))
