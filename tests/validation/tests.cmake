@@ -36,6 +36,12 @@ add_test(NAME validation_broken_model
          COMMAND ${_check} --exit 1 --summary "${_vq}/broken/summary.json" --failed sod --
                  $<TARGET_FILE:armando> validate --quick sod --set terms.1.alpha=0
                  --set terms.1.beta=0 --output "${_vq}/broken")
+# ... and so must a wrong material constant: mercury's Grueneisen gamma0 8 % low (1.8 for
+# 1.96) makes the thermal-shock pulses 8 % weak, beyond the 5 % tolerance.
+add_test(NAME validation_broken_eos
+         COMMAND ${_check} --exit 1 --summary "${_vq}/broken_eos/summary.json"
+                 --failed thermal_shock_1d -- $<TARGET_FILE:armando> validate --quick
+                 thermal_shock_1d --set materials.mercury.gamma0=1.8 --output "${_vq}/broken_eos")
 # Bad suites and names are bad input (exit 2) naming the file, line, key and choices.
 set(_bad "${CMAKE_CURRENT_LIST_DIR}/bad_suites")
 add_test(NAME validation_bad_suite_key
@@ -55,7 +61,8 @@ add_test(NAME validation_unknown_case
 set(_vprefix "${CMAKE_BINARY_DIR}/tests/validate_prefix")
 add_test(NAME validation_installed_suite
          COMMAND bash -c "rm -rf '${_vprefix}' && '${CMAKE_COMMAND}' --install '${CMAKE_BINARY_DIR}' --prefix '${_vprefix}' > /dev/null && cd '${_vprefix}' && ${ARMANDO_VALIDATION_PYTHON} '${CMAKE_CURRENT_LIST_DIR}/check_validate.py' --exit 0 --summary report/summary.json --passed thermal_shock_fluka --suite-under '${_vprefix}/share/armando/validation/' -- bin/armando validate --quick thermal_shock_fluka --output report")
-set_tests_properties(validation_quick_suite validation_broken_model validation_bad_suite_key
+set_tests_properties(validation_quick_suite validation_broken_model validation_broken_eos
+                     validation_bad_suite_key
                      validation_bad_suite_file validation_unknown_case validation_installed_suite
   PROPERTIES LABELS validation-quick TIMEOUT 600
              ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg;ARMANDO_PYTHON=${ARMANDO_VALIDATION_PYTHON}")
