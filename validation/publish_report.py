@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Copy a validation report without its runs: index.html, summary.json and the plots that
+"""Copy a validation report without its runs: index.html, index.md, summary.json and the plots that
 summary.json lists (validation/report/ holds the last full run, committed).
 
   /usr/bin/python3 validation/publish_report.py validation-report/ validation/report/"""
@@ -15,7 +15,7 @@ def main(src, dst):
     if os.path.isdir(dst):
         shutil.rmtree(dst)
     os.makedirs(dst)
-    for name in ("index.html", "summary.json"):
+    for name in ("index.html", "index.md", "summary.json"):
         shutil.copy2(os.path.join(src, name), os.path.join(dst, name))
     for case in doc["cases"]:
         for p in case.get("plots", []):

@@ -1,8 +1,9 @@
-"""DIR/summary.json and DIR/index.html of a validation run (validation/validate.py).
+"""DIR/summary.json, DIR/index.html and DIR/index.md of a validation run (validate.py).
 
 summary.json: {"cases": [{"name", "passed", "metrics", "tolerance", "wall_s", "particles",
 ...}], plus the run's version, variant, command and time}.  index.html links the plots
-(DIR/<case>/*.png), so the folder is the report; both are written atomically."""
+(DIR/<case>/*.png), so the folder is the report; index.md is the same for a repository
+browser that renders Markdown. All are written atomically."""
 import html
 import json
 import os
@@ -112,3 +113,48 @@ def write(out_dir, info, records):
     h += [_case_html(r) for r in records]
     h.append("</body></html>")
     _atomic(os.path.join(out_dir, "index.html"), "\n".join(h) + "\n")
+    _atomic(os.path.join(out_dir, "index.md"), _markdown(info, records))
+
+
+def _md_status(r):
+    return {"pass": "pass", "expected fail": "fail (known issue)",
+            "unexpected pass": "pass (known issue fixed?)"}.get(r["status"], "**%s**" % r["status"].upper())
+
+
+def _markdown(info, records):
+    cell = lambda t: str(t).replace("|", "\\|")  # noqa: E731
+    md = ["# armando validation report", "",
+          "%s, %s suite, %s: %d case(s) in %s s (%d at a time); `%s`." % (
+              info["version"], info["variant"], info["generated"], len(records), fmt(info["wall_s"]),
+              info["jobs"], info["command"]), "",
+          "| case | result | checks (value / tolerance) | particles | time s |", "|---|---|---|---|---|"]
+    for r in records:
+        checks = "<br>".join("%s %s / %s" % (c["metric"], fmt(c["value"]), fmt(c["tolerance"])) for c in r["checks"])
+        md.append("| [%s](#%s) | %s | %s | %s | %s |" % (r["name"], r["name"], _md_status(r),
+                                                        cell(checks or r["reason"]), fmt(r["particles"]),
+                                                        fmt(r["wall_s"])))
+    for r in records:
+        md += ["", "## %s" % r["name"], "", "%s. %s" % (_md_status(r), r["description"]), "",
+               "*Tolerance*: %s" % r["tolerance"]["justification"]]
+        if r["expected"] == "fail":
+            md += ["", "*Known issue*: %s" % r["known_issue"]]
+        if r["reason"]:
+            md += ["", "*Reason*: %s" % r["reason"]]
+        if r["checks"]:
+            md += ["", "| check | value | tolerance | result |", "|---|---|---|---|"]
+            md += ["| %s | %s | %s | %s |" % (c["metric"], fmt(c["value"]), fmt(c["tolerance"]),
+                                               "pass" if c["pass"] else "**FAIL**") for c in r["checks"]]
+        conv = r.get("convergence")
+        if conv:
+            names = conv["metrics"]
+            md += ["", "| %s | %s | particles |" % (conv["resolution"], " | ".join(names)),
+                   "|---|%s---|" % ("---|" * len(names))]
+            md += ["| %s | %s | %s |" % (fmt(l["dx"]), " | ".join(fmt(l["values"][m]) for m in names),
+                                         fmt(l["particles"])) for l in conv["levels"]]
+            md.append("| observed order | %s | |" % " | ".join(
+                "**%s** (pairwise %s)" % (fmt(conv["orders"][m]["order"]),
+                                          ", ".join(fmt(p) for p in conv["orders"][m]["pairwise_orders"]))
+                for m in names))
+        md += [""] + ["![%s](%s)" % (r["name"], p) for p in r["plots"]]
+        md += ["", "%s particles, %s s." % (fmt(r["particles"]), fmt(r["wall_s"]))]
+    return "\n".join(md) + "\n"

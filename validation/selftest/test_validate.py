@@ -125,6 +125,10 @@ class Validate(unittest.TestCase):
         for s in ("armando mock", "test tolerance", "FAIL", "RUN FAILED", "known issue", sod["plots"][0]):
             self.assertIn(s, page)
         self.assertEqual(len([l for l in pr.stdout.splitlines() if l.startswith("[")]), 4)
+        with open(os.path.join(self.out, "index.md")) as fh:
+            page = fh.read()
+        for s in ("| [sod_shifted](#sod_shifted) | **FAIL** |", "fail (known issue)", "![sod](%s)" % sod["plots"][0]):
+            self.assertIn(s, page)
         # Only the known issue: exit 0.
         known = "cases:\n  - name: k\n    config: flat.json\n    set: [shift=0.5]\n" + FAST + \
             "    expected: fail\n    known_issue: a test\n"
