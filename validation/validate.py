@@ -23,6 +23,12 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 
+try:
+    import yaml  # noqa: F401  (suite.py reads the suite with it)
+except ImportError:
+    print("armando: error: %s has no PyYAML (Debian: python3-yaml); set ARMANDO_PYTHON to a "
+          "python3 with PyYAML, numpy and matplotlib" % sys.executable, file=sys.stderr)
+    sys.exit(2)
 from common import convergence, report_writer  # noqa: E402
 from suite import Suite, SuiteError, resolve  # noqa: E402
 

@@ -57,6 +57,10 @@ add_test(NAME validation_bad_suite_file
 add_test(NAME validation_unknown_case
          COMMAND ${_check} --exit 2 --stderr "unknown case 'sodd' (did you mean 'sod'?); cases: sod,"
                  -- $<TARGET_FILE:armando> validate sodd --output "${_vq}/bad")
+add_test(NAME validation_bad_python
+         COMMAND ${CMAKE_COMMAND} -E env ARMANDO_PYTHON=/nonexistent/python3 ${_check} --exit 2
+                 --stderr "Python interpreter '/nonexistent/python3' is not executable"
+                 --stderr "set ARMANDO_PYTHON" -- $<TARGET_FILE:armando> validate --list)
 # Installed, the command finds the suite and its configs in PREFIX/share/armando.
 set(_vprefix "${CMAKE_BINARY_DIR}/tests/validate_prefix")
 add_test(NAME validation_installed_suite
@@ -64,6 +68,7 @@ add_test(NAME validation_installed_suite
 set_tests_properties(validation_quick_suite validation_broken_model validation_broken_eos
                      validation_bad_suite_key
                      validation_bad_suite_file validation_unknown_case validation_installed_suite
+                     validation_bad_python
   PROPERTIES LABELS validation-quick TIMEOUT 600
              ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg;ARMANDO_PYTHON=${ARMANDO_VALIDATION_PYTHON}")
 set_tests_properties(validation_quick_suite PROPERTIES PROCESSORS 2)
