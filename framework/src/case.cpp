@@ -260,7 +260,11 @@ void fill_case(Case& c, Registry& reg) {
     if (!it->second.IsMap())
       throw InputError(loc(it->second, c.file), path + " must be a map with 'eos:'");
     std::vector<std::string> ignore = mat_keys;
+    ignore.push_back("strength");
     m.eos = read_model(it->second, "eos", path, "", c, reg, "eos", ignore);
+    // A solid: `strength: {type: NAME, parameters...}` beside the eos (none: a fluid).
+    if (const YAML::Node st = it->second["strength"])
+      m.strength = read_model(st, "strength", path + ".strength", "", c, reg);
     // Framework keys of the material, validated on their own.
     YAML::Node own(YAML::NodeType::Map);
     for (const auto& k : mat_keys)
@@ -510,6 +514,10 @@ std::string Case::resolved_yaml() const {
     out << YAML::Key << "eos" << YAML::Value << m.eos.type;
     emit_params(out, m.eos.params);
     emit_params(out, m.props);
+    if (!m.strength.type.empty()) {
+      out << YAML::Key << "strength" << YAML::Value;
+      emit_model(out, "type", m.strength);
+    }
     out << YAML::EndMap;
   }
   out << YAML::EndMap;

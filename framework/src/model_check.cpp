@@ -9,6 +9,7 @@
 #include "armando/neighbours.hpp"
 #include "armando/smoothing.hpp"
 #include "armando/source.hpp"
+#include "armando/stress_state.hpp"
 #include "armando/term.hpp"
 #include "armando/writer.hpp"
 
@@ -21,7 +22,9 @@ void construct_models(const Case& c, const Registry& reg) {
   build_model<SmoothingUpdate>(c, c.smoothing, reg);
   build_model<Integrator>(c, c.integrator, reg);
   for (const auto& m : c.materials) build_model<Eos>(c, m.eos, reg);
-  for (const auto& t : c.terms) build_model<Term>(c, t, reg);
+  std::vector<std::shared_ptr<Term>> terms;
+  for (const auto& t : c.terms) terms.push_back(build_model<Term>(c, t, reg));
+  build_strength(c, reg, terms);
   for (const auto& b : c.boundaries) build_model<Boundary>(c, b, reg);
   for (const auto& s : c.sources) build_model<Source>(c, s, reg);
   for (const auto& w : c.writers) build_model<Writer>(c, w.model, reg);

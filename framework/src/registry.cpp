@@ -5,9 +5,9 @@
 namespace armando {
 
 const std::vector<std::string>& Registry::categories() {
-  static const std::vector<std::string> c = {"kernel", "eos",        "density",   "nnps",
-                                             "term",   "integrator", "smoothing", "boundary",
-                                             "source", "writer"};
+  static const std::vector<std::string> c = {"kernel",   "eos",    "strength",   "density",
+                                             "nnps",     "term",   "integrator", "smoothing",
+                                             "boundary", "source", "writer"};
   return c;
 }
 

@@ -22,6 +22,7 @@
 #include "armando/parallel_errors.hpp"
 #include "armando/run_log.hpp"
 #include "armando/setup.hpp"
+#include "armando/stress_state.hpp"
 #include "armando/temperature.hpp"
 #include "restart_check.hpp"
 
@@ -92,6 +93,9 @@ Simulation::Simulation(const Case& c, Registry& reg, const RunOptions& opt) : ca
   for (const auto& b : c.boundaries) boundaries_.push_back(build<Boundary>(c, b, reg));
   for (const auto& s : c.sources) sources_.push_back(build<Source>(c, s, reg));
   check_heating_supply(c, terms_, sources_);
+  strength_ = build_strength(c, reg, terms_);
+  for (const auto& s : strength_) strength_raw_.push_back(s.get());
+  has_strength_ = has_strength(c.materials);
   for (const auto& s : sources_) heating_sources_ += s->adds_heating_power() ? 1 : 0;
   for (const auto& t : terms_) uses_prepass_ = uses_prepass_ || t->needs_prepass();
   if (terms_.empty()) spdlog::warn("the case lists no terms: particles feel no force");
@@ -161,6 +165,7 @@ Simulation::Simulation(const Case& c, Registry& reg, const RunOptions& opt) : ca
     for (auto& s : sources_) s->initialise(ps_);
   }
   ps_.add_field("heating_power", 1, "W/m^3", false, false);
+  if (has_strength_) add_stress_fields(ps_, c.dim);
   integrator_->register_fields(ps_);
   // A snapshot restart starts the integrator afresh (warned above); a checkpoint must hold
   // every field the models keep.
@@ -226,6 +231,9 @@ void Simulation::evaluate(double t, double dt) {
   const std::size_t n_real = ps_.n_real;
   rates_.resize(n_real);
   StepContext ctx{ps_, table_, eos_raw_, case_.dim, t, dt, step_};
+  if (has_strength_) ctx.strength = &strength_raw_;
+  for (const auto& [name, f] : ps_.extras())
+    if (f.evolved) rates_.fields[name].assign(n_real * static_cast<std::size_t>(f.components), 0.0);
 
   const int nthreads = omp_get_max_threads();
   std::vector<Scratch> scratch(static_cast<std::size_t>(nthreads));
@@ -315,8 +323,7 @@ void Simulation::evaluate(double t, double dt) {
   double pairs = 0;
   for (const auto& sc : scratch) pairs += sc.pairs;
   pair_count_ += pairs;
-  for (const auto& term : terms_)
-    if (!term->pairwise()) term->apply(ctx, rates_);
+  for (const auto& term : terms_) term->apply(ctx, rates_);
   phases_.forces += seconds_since(t0);
 
   t0 = Clock::now();
@@ -518,6 +525,8 @@ void Simulation::take_step() {
   const PhaseTimes before = phases_;
   t0 = Clock::now();
   integrator_->step(*this, time_, dt_, first_step_);
+  if (has_strength_)
+    return_to_yield(ps_, case_.materials, eos_raw_, strength_raw_, rates_.strain_rate, dt_);
   const double total = seconds_since(t0);
   const double inner = (phases_.neighbours - before.neighbours) +
                        (phases_.density - before.density) + (phases_.eos - before.eos) +

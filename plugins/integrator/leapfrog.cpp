@@ -67,6 +67,12 @@ class LeapFrog final : public Integrator {
           if (moves(ps.kind[i])) ps.v[k][i] += predict * a[3 * i + static_cast<std::size_t>(k)];
         }
       }
+      // Evolved fields (the deviatoric stress) live at half steps like e.
+      integrators::copy_fields(ps, fields_half_, n);
+      std::map<std::string, std::vector<double>> saved;
+      for (const auto& name : integrators::evolved_fields(ps))
+        saved[name] = ps.field(integrators::saved_rate_name("leapfrog.", name)).data;
+      integrators::advance_fields(ps, saved, {}, predict, n);
     }
     d.evaluate(t, dt);
     const Rates& r = d.rates();
@@ -86,6 +92,8 @@ class LeapFrog final : public Integrator {
         ps.x[k][i] += dt * (ps.v[k][i] + r.xsph[k][i]);
       }
     }
+    if (first) fields_half_.clear();
+    integrators::advance_fields(ps, r.fields, fields_half_, f, n);
     integrators::save_rates(ps, r, "leapfrog.");
     d.update_smoothing(dt);
     dt_prev_ = dt;
@@ -95,6 +103,7 @@ class LeapFrog final : public Integrator {
   static constexpr const char* dt_prev_key = "leapfrog.dt_prev";
   double dt_prev_ = 0.0;  // dt_{n-1}; 0 before the first step
   std::vector<double> v_half_, e_half_, rho_half_;
+  std::map<std::string, std::vector<double>> fields_half_;
 };
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <cstddef>
 
 #include "armando/integrator.hpp"
+#include "state_copy.hpp"
 
 namespace armando {
 namespace {
@@ -43,6 +44,8 @@ class PredictorCorrector final : public Integrator {
         }
       }
     }
+    integrators::copy_fields(ps, fields0_, n);
+    integrators::advance_fields(ps, d.rates().fields, {}, 0.5 * dt, n);
     d.update_smoothing(0.5 * dt);
     d.evaluate(t + 0.5 * dt, dt);
     const Rates& r = d.rates();
@@ -58,11 +61,13 @@ class PredictorCorrector final : public Integrator {
         ps.v[k][i] = v0_[q] + dt * r.a[k][i];
       }
     }
+    integrators::advance_fields(ps, r.fields, fields0_, dt, n);
     d.update_smoothing(0.5 * dt);
   }
 
  private:
   std::vector<double> x0_, v0_, e0_, rho0_;
+  std::map<std::string, std::vector<double>> fields0_;  // evolved fields at t_n
 };
 
 }  // namespace

@@ -183,8 +183,7 @@ inline Rates evaluate(const std::vector<std::shared_ptr<Term>>& terms, const Par
     rates.dedt[i] = r.dedt;
     rates.drhodt[i] = r.drhodt;
   }
-  for (const auto& t : terms)
-    if (!t->pairwise()) t->apply(ctx, rates);
+  for (const auto& t : terms) t->apply(ctx, rates);
   return rates;
 }
 

@@ -24,7 +24,8 @@ struct ModelChoice {
 struct MaterialChoice {
   std::string name;
   ModelChoice eos;
-  Params props;  // material keys owned by the framework (specific_heat, ...)
+  ModelChoice strength;  // type "" for a fluid (no strength: no deviatoric stress)
+  Params props;          // material keys owned by the framework (specific_heat, ...)
 };
 
 struct WriterChoice {

@@ -29,6 +29,7 @@ struct ExtraField {
   std::string unit;          // SI unit, for writers and docs
   bool checkpoint = true;    // saved in checkpoints (needed for bit-for-bit restart)
   bool output = true;        // offered to writers
+  bool evolved = false;      // advanced in time by the integrators with Rates::fields[name]
   std::vector<double> data;  // size() * components values
 };
 

@@ -18,6 +18,7 @@
 #include "armando/neighbours.hpp"
 #include "armando/smoothing.hpp"
 #include "armando/source.hpp"
+#include "armando/strength.hpp"
 #include "armando/term.hpp"
 #include "armando/writer.hpp"
 
@@ -119,6 +120,9 @@ class Simulation final : public Driver {
   std::vector<std::shared_ptr<Eos>> eos_;
   std::vector<const Eos*> eos_raw_;
   std::vector<std::vector<Index>> by_material_;
+  std::vector<std::shared_ptr<Strength>> strength_;  // by material; null for a fluid
+  std::vector<const Strength*> strength_raw_;
+  bool has_strength_ = false;
   std::vector<std::shared_ptr<Term>> terms_;
   std::vector<std::shared_ptr<Boundary>> boundaries_;
   std::vector<std::shared_ptr<Source>> sources_;

@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cstddef>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -13,6 +14,7 @@
 namespace armando {
 
 class Eos;
+class Strength;
 
 // Time derivatives of the real particles, struct-of-arrays, sized n_real.
 struct Rates {
@@ -20,6 +22,12 @@ struct Rates {
   std::vector<double> dedt;                 // de/dt [W/kg]
   std::vector<double> drhodt;               // drho/dt [kg/m^3/s] (continuity density)
   std::array<std::vector<double>, 3> xsph;  // XSPH velocity correction [m/s]
+  // d/dt of every evolved extra field (ExtraField::evolved; the deviatoric stress), by field
+  // name, n_real * components values, zeroed by the simulation before the terms run.
+  std::map<std::string, std::vector<double>> fields;
+  // Equivalent strain rate sqrt(2/3 eps':eps') [1/s] of the last evaluation, for
+  // rate-dependent strength; empty unless a term fills it.
+  std::vector<double> strain_rate;
   void resize(std::size_t n);
   void zero();
 };
@@ -40,6 +48,8 @@ struct StepContext {
   double t = 0.0;   // time of the state being evaluated [s]
   double dt = 0.0;  // step size [s]
   long step = 0;
+  // Strength model by material index (nullptr: a fluid); null when no material has one.
+  const std::vector<const Strength*>* strength = nullptr;
 };
 
 }  // namespace armando

@@ -33,13 +33,18 @@ class Term {
     (void)i, (void)b, (void)ctx, (void)r;
   }
 
-  // Array terms (gravity, heating): run after the pair loop, over all real particles.
+  // Run after the pair loop, over all real particles: array terms (gravity, heating), and
+  // pair terms with a per-particle rate of their own to give (the stress rate).
   virtual void apply(const StepContext& ctx, Rates& rates) const { (void)ctx, (void)rates; }
 
   // True for a term that turns the sources' heating power (the "heating_power" field) into
   // heat: a case with such a term and no source whose adds_heating_power() is true is bad
   // input, since the term would silently do nothing.
   virtual bool uses_heating_power() const { return false; }
+
+  // True for a term that gives the deviatoric stress its rate (Rates::fields of the stress
+  // fields): a material with a strength model needs one such term.
+  virtual bool evolves_stress() const { return false; }
 
   // Limit on dt from this term (force condition etc.); +inf when it sets none.
   virtual double max_dt(const StepContext& ctx, const Rates& rates) const;

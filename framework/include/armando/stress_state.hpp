@@ -1,0 +1,31 @@
+// The deviatoric stress state the framework keeps for materials with a strength model:
+// field registration and the per-step return to the yield surface (strength.hpp).
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "armando/case.hpp"
+#include "armando/eos.hpp"
+#include "armando/particles.hpp"
+#include "armando/strength.hpp"
+#include "armando/term.hpp"
+
+namespace armando {
+
+bool has_strength(const std::vector<MaterialChoice>& materials);
+// The strength model of each material (null for a fluid), checked against the case: a model
+// that reads the temperature needs its material's specific_heat, and a solid needs a term
+// that evolves the stress (InputError at the model's place in the case otherwise).
+std::vector<std::shared_ptr<Strength>> build_strength(
+    const Case& c, const Registry& reg, const std::vector<std::shared_ptr<Term>>& terms);
+// S_xx ... (evolved, checkpointed, written), plastic_strain and plastic_work.
+void add_stress_fields(ParticleSet& ps, int dim);
+// Every real particle of a material with a strength model, per material and per chunk.
+// strain_rate: the last evaluation's equivalent strain rate (may be empty).
+void return_to_yield(ParticleSet& ps, const std::vector<MaterialChoice>& materials,
+                     const std::vector<const Eos*>& eos,
+                     const std::vector<const Strength*>& strength,
+                     const std::vector<double>& strain_rate, double dt);
+
+}  // namespace armando

@@ -1,0 +1,4 @@
+// Entry points of the strength plugin library.
+#include "armando/registry.hpp"
+
+ARMANDO_PLUGIN_LIBRARY()

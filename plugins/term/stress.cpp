@@ -1,0 +1,293 @@
+// Momentum and energy equations with the full stress sigma = -p I + S (S the deviatoric
+// stress of materials with a strength model, strength.hpp; zero for fluids), and the Jaumann
+// rate of S (Libersky & Petschek 1991; Gray, Monaghan & Swift 2001):
+//   a_i^a    =  sum_j m_j T_ij^ab  d_b W_ij
+//   de_i/dt  = -1/2 sum_j m_j T_ij^ab (v_i - v_j)^a  d_b W_ij
+// with T_ij = sigma_i/rho_i^2 + sigma_j/rho_j^2 (form: squares) or (sigma_i + sigma_j)/
+// (rho_i rho_j) (form: product) -- the `pressure` term's two forms, which this term replaces
+// (for sigma = -p I it is that term). T_ij is symmetric in i, j and grad_i W_ij antisymmetric:
+// momentum and total energy are conserved pair by pair.
+//
+// Stress rate. The prepass gives every particle its velocity gradient
+//   L_i^ab = d v^a / d x^b = sum_j V_j (v_j - v_i)^a d_b W_ij       (velocity_gradient: plain)
+// or the same with grad W corrected by Bonet & Lok (1999) (bonet_lok: L = G L_c^T, exact
+// for a linear velocity field on any particle arrangement, free surfaces included). With
+// eps = (L + L^T)/2 and Omega = (L - L^T)/2 (Omega x = the spin's rotation velocity),
+//   dS/dt = 2 G (eps - tr(eps)/3 I) + Omega S - S Omega,
+// the 3x3 tensors with the entries beyond `dim` zero (plane strain in 2D, uniaxial strain in
+// 1D: S_zz, S_yy follow from -tr(eps)/3). The rate goes to Rates::fields; the integrators
+// advance S, the material's strength model returns it to its yield surface after the step.
+// Rates::strain_rate gets sqrt(2/3 eps':eps') for rate-dependent strength.
+//
+// Artificial stress (Monaghan 2000; Gray, Monaghan & Swift 2001), against the tensile
+// instability: in the principal frame of sigma_i, R'^aa = -eps_as sigma'^aa/rho_i^2 where
+// sigma'^aa > 0 (tension), else 0; rotated back to R_i, it adds f_ij^n (R_i + R_j) to T_ij,
+// f_ij = W(r_ij)/W(dp_i), dp_i the particle spacing (m_i/rho_i)^(1/dim). It enters the
+// energy equation with T_ij (total energy stays conserved).
+//
+// Time step: the longitudinal wave c_L^2 = c^2 + 4 G/(3 rho) is faster than the bulk sound
+// speed the CFL rule reads, so the term limits dt to courant h/(c_L + |v|).
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "armando/error.hpp"
+#include "armando/kernel_correction.hpp"
+#include "armando/pair_sum.hpp"
+#include "armando/parallel_errors.hpp"
+#include "armando/strength.hpp"
+#include "armando/term.hpp"
+#include "symmetric_eigen.hpp"
+
+namespace armando {
+namespace {
+
+// Symmetric 3x3 as xx yy zz xy xz yz.
+constexpr int sym_a[6] = {0, 1, 2, 0, 0, 1};
+constexpr int sym_b[6] = {0, 1, 2, 1, 2, 2};
+
+class StressTerm final : public Term {
+ public:
+  static std::vector<ParamSpec> parameters() {
+    return {
+        ParamSpec::choice("form", {"squares", "product"},
+                          "symmetrisation: squares sigma_i/rho_i^2 + sigma_j/rho_j^2 (PA_SPH 1), "
+                          "product (sigma_i + sigma_j)/(rho_i rho_j) (PA_SPH 0)")
+            .def("squares"),
+        ParamSpec::choice("velocity_gradient", {"plain", "bonet_lok"},
+                          "velocity gradient of the stress rate: plain SPH sum, or corrected "
+                          "by Bonet & Lok 1999 (exact for linear fields, free surfaces too)")
+            .def("plain"),
+        ParamSpec::real("artificial_stress", "",
+                        "artificial stress factor eps (Gray, Monaghan & Swift 2001 use 0.3); "
+                        "0 = off")
+            .def(0.0)
+            .at_least(0.0),
+        ParamSpec::real("artificial_stress_exponent", "", "exponent n of f_ij = W(r)/W(dp)")
+            .def(4.0)
+            .positive(),
+        ParamSpec::real("courant", "",
+                        "Courant number of the elastic-wave limit dt <= C h/(c_L + |v|)")
+            .def(0.3)
+            .positive(),
+    };
+  }
+  StressTerm(const Params& p, const ModelContext& ctx)
+      : squares_(p.string("form") == "squares"),
+        corrected_(p.string("velocity_gradient") == "bonet_lok"),
+        eps_as_(p.real("artificial_stress")),
+        n_as_(p.real("artificial_stress_exponent")),
+        courant_(p.real("courant")),
+        dim_(ctx.dim) {}
+
+  bool evolves_stress() const override { return true; }
+  bool needs_prepass() const override { return solids_; }
+
+  void begin(const StepContext& ctx) override {
+    const ParticleSet& ps = ctx.ps;
+    const std::size_t n = ps.size();
+    solids_ = ctx.strength != nullptr;
+    g_.assign(ctx.eos.size(), 0.0);
+    if (solids_)
+      for (std::size_t k = 0; k < ctx.strength->size() && k < g_.size(); ++k)
+        if ((*ctx.strength)[k]) g_[k] = (*ctx.strength)[k]->shear_modulus();
+    const double* s[6] = {};
+    if (solids_)
+      for (int k = 0; k < stress_components(ps.dim); ++k)
+        s[k] = ps.field(stress_field_names[k]).data.data();
+    factor_.resize(6 * n);
+    inv_rho_.resize(n);
+    const bool as = eps_as_ > 0;
+    art_.assign(as ? 6 * n : 0, 0.0);
+    w_ref_.assign(as ? n : 0, 0.0);
+    if (solids_) grad_.assign(9 * n, 0.0);
+    ParallelErrors errors;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+      errors.capture(i, [&] {
+        double sig[6];
+        for (int k = 0; k < 6; ++k) sig[k] = s[k] ? s[k][i] : 0.0;
+        for (int k = 0; k < 3; ++k) sig[k] -= ps.p[i];
+        const double rho = ps.rho[i];
+        const double f = squares_ ? 1.0 / (rho * rho) : 1.0;
+        for (int k = 0; k < 6; ++k) factor_[6 * i + static_cast<std::size_t>(k)] = f * sig[k];
+        inv_rho_[i] = 1.0 / rho;
+        if (as) artificial(ctx, i, sig);
+      });
+    errors.rethrow();
+  }
+
+  void prepass(std::size_t i, const NeighbourBlock& block, const StepContext& ctx) override {
+    if (i >= ctx.ps.n_real) return;  // only real particles get a stress rate
+    const ParticleSet& ps = ctx.ps;
+    const double *m = ps.m.data(), *rho = ps.rho.data();
+    const BlockView b(block);
+    // G^ac = sum_j V_j (v_j - v_i)^a g^c = - sum_j V_j dv^a g^c.
+    const auto s = pair_sums<9>(b.n, [&](std::size_t k, double(&t)[9]) {
+      const double vol = -m[b.j[k]] / rho[b.j[k]];
+      const double dv[3] = {vol * b.dvx[k], vol * b.dvy[k], vol * b.dvz[k]};
+      const double g[3] = {b.gx[k], b.gy[k], b.gz[k]};
+      for (int a = 0; a < 3; ++a)
+        for (int c = 0; c < 3; ++c) t[3 * a + c] = dv[a] * g[c];
+    });
+    double* L = &grad_[9 * i];
+    if (corrected_) {
+      const GradientCorrection lc = bonet_lok_correction(ps, i, block, dim_);
+      for (int a = 0; a < 3; ++a)
+        for (int c = 0; c < 3; ++c) {
+          double sum = 0.0;
+          for (int d = 0; d < 3; ++d) sum += s[static_cast<std::size_t>(3 * a + d)] * lc.L[c][d];
+          L[3 * a + c] = sum;
+        }
+    } else {
+      for (std::size_t q = 0; q < 9; ++q) L[q] = s[q];
+    }
+  }
+
+  void accumulate(std::size_t i, const NeighbourBlock& block, const StepContext& ctx,
+                  ParticleRates& r) const override {
+    if (eps_as_ > 0) {
+      if (squares_)
+        run<true, true>(i, block, ctx, r);
+      else
+        run<false, true>(i, block, ctx, r);
+    } else if (squares_) {
+      run<true, false>(i, block, ctx, r);
+    } else {
+      run<false, false>(i, block, ctx, r);
+    }
+  }
+
+  // The Jaumann rate of S of every real particle of a solid.
+  void apply(const StepContext& ctx, Rates& rates) const override {
+    if (!solids_) return;
+    const ParticleSet& ps = ctx.ps;
+    const std::size_t n = ps.n_real;
+    const int nc = stress_components(ps.dim);
+    const double* s[6] = {};
+    double* ds[6] = {};
+    for (int k = 0; k < nc; ++k) {
+      s[k] = ps.field(stress_field_names[k]).data.data();
+      ds[k] = rates.fields.at(stress_field_names[k]).data();
+    }
+    rates.strain_rate.assign(n, 0.0);
+    double* rate_eq = rates.strain_rate.data();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      const double G = g_[static_cast<std::size_t>(ps.material[i])];
+      if (G == 0.0) continue;
+      const double* L = &grad_[9 * i];
+      double e[3][3], w[3][3], S[3][3];
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) {
+          e[a][b] = 0.5 * (L[3 * a + b] + L[3 * b + a]);
+          w[a][b] = 0.5 * (L[3 * a + b] - L[3 * b + a]);
+        }
+      for (int k = 0; k < 6; ++k)
+        S[sym_a[k]][sym_b[k]] = S[sym_b[k]][sym_a[k]] = s[k] ? s[k][i] : 0;
+      const double iso = (e[0][0] + e[1][1] + e[2][2]) / 3.0;
+      double ee = 0.0;
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) {
+          const double d = e[a][b] - (a == b ? iso : 0.0);
+          ee += d * d;
+        }
+      rate_eq[i] = std::sqrt(2.0 / 3.0 * ee);
+      for (int k = 0; k < nc; ++k) {
+        const int a = sym_a[k], b = sym_b[k];
+        double rot = 0.0;
+        for (int c = 0; c < 3; ++c) rot += w[a][c] * S[c][b] - S[a][c] * w[c][b];
+        ds[k][i] = 2.0 * G * (e[a][b] - (a == b ? iso : 0.0)) + rot;
+      }
+    }
+  }
+
+  double max_dt(const StepContext& ctx, const Rates&) const override {
+    if (!solids_) return std::numeric_limits<double>::infinity();
+    const ParticleSet& ps = ctx.ps;
+    double dt = std::numeric_limits<double>::infinity();
+#pragma omp parallel for reduction(min : dt) schedule(static)
+    for (std::size_t i = 0; i < ps.n_real; ++i) {
+      const double G = g_[static_cast<std::size_t>(ps.material[i])];
+      if (G == 0.0 || ps.kind[i] != Kind::fluid) continue;
+      const double v =
+          std::sqrt(ps.v[0][i] * ps.v[0][i] + ps.v[1][i] * ps.v[1][i] + ps.v[2][i] * ps.v[2][i]);
+      const double cl = std::sqrt(ps.c[i] * ps.c[i] + 4.0 * G / (3.0 * ps.rho[i]));
+      dt = std::min(dt, courant_ * ps.h[i] / (cl + v));
+    }
+    return dt;
+  }
+
+ private:
+  // R_i from the principal stresses of sigma_i (tension only), and W(dp_i).
+  void artificial(const StepContext& ctx, std::size_t i, const double (&sig)[6]) {
+    const ParticleSet& ps = ctx.ps;
+    double a[3][3], lambda[3], q[3][3];
+    for (int k = 0; k < 6; ++k) a[sym_a[k]][sym_b[k]] = a[sym_b[k]][sym_a[k]] = sig[k];
+    terms::symmetric_eigen(a, lambda, q);
+    const double rho2 = ps.rho[i] * ps.rho[i];
+    double rp[3];
+    for (int k = 0; k < 3; ++k) rp[k] = lambda[k] > 0 ? -eps_as_ * lambda[k] / rho2 : 0.0;
+    for (int k = 0; k < 6; ++k) {
+      const int x = sym_a[k], y = sym_b[k];
+      double sum = 0.0;
+      for (int c = 0; c < 3; ++c) sum += q[x][c] * rp[c] * q[y][c];
+      art_[6 * i + static_cast<std::size_t>(k)] = sum;
+    }
+    const double dp = std::pow(ps.m[i] / ps.rho[i], 1.0 / dim_);
+    double gf = 0.0;
+    w_ref_[i] = ctx.kernel.eval(dp, ps.h[i], gf);
+  }
+
+  template <bool Squares, bool Artificial>
+  void run(std::size_t i, const NeighbourBlock& block, const StepContext& ctx,
+           ParticleRates& r) const {
+    const FieldView f(ctx.ps);
+    const BlockView b(block);
+    const double* fac = factor_.data();
+    const double* fi = &fac[6 * i];
+    const double qi = inv_rho_[i];
+    const double inv_wref = Artificial && w_ref_[i] > 0 ? 1.0 / w_ref_[i] : 0.0;
+    const double* ri = Artificial ? &art_[6 * i] : nullptr;
+    const auto s = pair_sums<4>(b.n, [&](std::size_t k, double(&t)[4]) {
+      const Index j = b.j[k];
+      const double* fj = &fac[6 * static_cast<std::size_t>(j)];
+      const double scale = Squares ? f.m[j] : f.m[j] * qi * inv_rho_[j];
+      double T[6];
+      for (int c = 0; c < 6; ++c) T[c] = scale * (fi[c] + fj[c]);
+      if constexpr (Artificial) {
+        const double* rj = &art_[6 * static_cast<std::size_t>(j)];
+        const double fr = std::pow(b.w[k] * inv_wref, n_as_) * f.m[j];
+        for (int c = 0; c < 6; ++c) T[c] += fr * (ri[c] + rj[c]);
+      }
+      const double gx = b.gx[k], gy = b.gy[k], gz = b.gz[k];
+      const double ax = T[0] * gx + T[3] * gy + T[4] * gz;
+      const double ay = T[3] * gx + T[1] * gy + T[5] * gz;
+      const double az = T[4] * gx + T[5] * gy + T[2] * gz;
+      t[0] = ax, t[1] = ay, t[2] = az;
+      t[3] = b.dvx[k] * ax + b.dvy[k] * ay + b.dvz[k] * az;
+    });
+    for (int d = 0; d < 3; ++d) r.a[d] += s[static_cast<std::size_t>(d)];
+    r.dedt -= 0.5 * s[3];
+  }
+
+  // sigma/rho^2 (squares) or sigma (product), xx yy zz xy xz yz, every particle.
+  std::vector<double> factor_;
+  std::vector<double> inv_rho_;
+  std::vector<double> art_;    // R_i (already / rho_i^2), xx yy zz xy xz yz
+  std::vector<double> w_ref_;  // W(dp_i, h_i)
+  std::vector<double> grad_;   // L_i = dv^a/dx^b, row-major, real particles
+  std::vector<double> g_;      // shear modulus by material (0: fluid)
+  bool squares_, corrected_;
+  double eps_as_, n_as_, courant_;
+  int dim_;
+  bool solids_ = true;  // set by begin(): some material has strength
+};
+
+}  // namespace
+}  // namespace armando
+
+ARMANDO_REGISTER(armando::StressTerm, "stress",
+                 "full stress -p I + S in momentum and energy (replaces pressure), Jaumann "
+                 "rate of S, optional artificial stress")

@@ -1,0 +1,109 @@
+// Strength models in a case, through the real binary: bad input is exit 2 with the place,
+// the key and the valid choices; the deviatoric stress is checkpointed (a restart continues
+// bit for bit) and written.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "run_command.hpp"
+
+namespace fs = std::filesystem;
+using armando::testing::armando_exe;
+using armando::testing::fresh_scratch;
+using armando::testing::read_text;
+using armando::testing::run_command;
+using armando::testing::write_text;
+
+namespace {
+
+std::string bar_case(const std::string& material_extra, const std::string& terms,
+                     long checkpoint_every = 0) {
+  return R"(name: bar
+dimension: 1
+density: continuity
+time: {dt: 5.0e-9, steps: 40}
+materials:
+  steel:
+    eos: polynomial
+    rho0: 7850
+    a1: 160.0e9
+    b0: 2.0
+)" + material_extra +
+         R"(
+particles:
+  - {shape: box, min: [-0.005], max: [0.005], dx: 1.0e-4, h_factor: 1.4, material: steel,
+     heat_peak_e: 2.0e4, heat_sigma: 1.0e-3, heat_centre: [0.0]}
+terms: )" +
+         terms + R"(
+output:
+  checkpoint: true
+  checkpoint_every: )" +
+         std::to_string(checkpoint_every) + R"(
+  writers: [{type: csv, every: 40}]
+)";
+}
+
+armando::testing::CommandResult check(const std::string& name, const std::string& text) {
+  const fs::path d = fresh_scratch("armando_strength_input", name);
+  const fs::path c = write_text(d / "case.yaml", text);
+  return run_command(armando_exe() + " check " + c.string());
+}
+
+const std::string stress_terms = "[{type: stress}]";
+
+}  // namespace
+
+TEST(StrengthInput, UnknownTypeNamesTheChoices) {
+  const auto r =
+      check("unknown", bar_case("    strength: {type: elastc, shear_modulus: 80e9}", stress_terms));
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("case.yaml:11"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("did you mean 'elastic'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("elastic, johnson_cook, von_mises"), std::string::npos) << r.err;
+}
+
+TEST(StrengthInput, MissingParameterIsNamed) {
+  const auto r = check(
+      "missing", bar_case("    strength: {type: von_mises, shear_modulus: 80e9}", stress_terms));
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("yield_stress"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("case.yaml:11"), std::string::npos) << r.err;
+}
+
+TEST(StrengthInput, JohnsonCookNeedsTheSpecificHeat) {
+  const auto r = check(
+      "jc", bar_case("    strength: {type: johnson_cook, shear_modulus: 80e9, A: 3e8, B: 3e8, n: "
+                     "0.3, C: 0.01, m: 1, T_melt: 1800}",
+                     stress_terms));
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("specific_heat"), std::string::npos) << r.err;
+}
+
+TEST(StrengthInput, ASolidNeedsAStressTerm) {
+  const auto r = check("noterm", bar_case("    strength: {type: elastic, shear_modulus: 80e9}",
+                                          "[{type: pressure}]"));
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("'stress'"), std::string::npos) << r.err;
+}
+
+TEST(StrengthInput, RestartFromACheckpointContinuesBitForBit) {
+  const fs::path d = fresh_scratch("armando_strength_input", "restart");
+  const std::string text =
+      bar_case("    strength: {type: von_mises, shear_modulus: 80e9, yield_stress: 2.0e8}",
+               stress_terms, 20);
+  const fs::path c = write_text(d / "case.yaml", text);
+  auto r = run_command(armando_exe() + " run " + c.string() + " --quiet --output " +
+                       (d / "full").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = run_command(armando_exe() + " run " + c.string() + " --quiet --output " +
+                  (d / "second").string() + " --restart " +
+                  (d / "full" / "checkpoint_000020.h5").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string a = read_text(d / "full" / "bar_000040.csv");
+  const std::string b = read_text(d / "second" / "bar_000040.csv");
+  EXPECT_NE(a.find("S_xx"), std::string::npos);
+  EXPECT_NE(a.find("plastic_strain"), std::string::npos);
+  EXPECT_EQ(a, b);
+  // The pulse (2e4 J/kg: about 2 GPa of thermal pressure) yields the steel.
+  EXPECT_NE(a.find("plastic"), std::string::npos);
+}
