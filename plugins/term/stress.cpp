@@ -37,8 +37,8 @@
 #include "armando/pair_sum.hpp"
 #include "armando/parallel_errors.hpp"
 #include "armando/strength.hpp"
+#include "armando/symmetric_eigen.hpp"
 #include "armando/term.hpp"
-#include "symmetric_eigen.hpp"
 
 namespace armando {
 namespace {
