@@ -1,7 +1,9 @@
 // armando run CASE.yaml [--output DIR] [--steps N] [--set KEY=VALUE ...] [--summary-json FILE]
 //                       [--restart CHECKPOINT.h5] [--quiet]
 #include <spdlog/spdlog.h>
+#include <unistd.h>
 
+#include <atomic>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
@@ -32,11 +34,30 @@ void run_usage() {
       "  --summary-json FILE   write the run summary (speed, phases, memory) as JSON\n"
       "  --overwrite           clear the outputs of an earlier run in the output folder first\n"
       "  --restart-anyway      restart although the case's physics changed since the checkpoint\n"
+      "  --no-memory-check     build the particles even when the memory estimate exceeds what\n"
+      "                        is available\n"
       "  --quiet               warnings and errors only\n"
-      "SIGINT/SIGTERM finish the current step, write a checkpoint and stop (exit 1).\n");
+      "SIGINT/SIGTERM finish the current step, write a checkpoint and stop (exit 1); a second\n"
+      "one ends the process at once, without a checkpoint.\n");
 }
 
-extern "C" void on_signal(int) { Simulation::request_stop(); }
+std::atomic<int> g_signals{0};  // lock-free, so safe in a handler
+
+// The first signal asks the loop to finish its step; a second (the step is stuck, or the user
+// will not wait) ends the process at once, saying what is and is not on disk. Only
+// async-signal-safe calls here.
+extern "C" void on_signal(int) {
+  if (g_signals.fetch_add(1) == 0) {
+    Simulation::request_stop();
+    return;
+  }
+  static const char msg[] =
+      "armando: second signal: stopping now, without finishing the step; no checkpoint was "
+      "written (the files written before are complete)\n";
+  const ssize_t w = ::write(2, msg, sizeof msg - 1);
+  (void)w;
+  ::_exit(1);
+}
 
 }  // namespace
 
@@ -49,7 +70,7 @@ int cmd_run(int argc, char** argv) {
     std::string case_file, output, summary, restart;
     std::vector<std::string> sets;
     long steps = -1;
-    bool quiet = false, overwrite = false, restart_anyway = false;
+    bool quiet = false, overwrite = false, restart_anyway = false, no_memory_check = false;
     for (int i = 1; i < argc; ++i) {
       const std::string a = argv[i];
       auto value = [&](const char* opt) -> std::string {
@@ -81,6 +102,8 @@ int cmd_run(int argc, char** argv) {
         overwrite = true;
       else if (a == "--restart-anyway")
         restart_anyway = true;
+      else if (a == "--no-memory-check")
+        no_memory_check = true;
       else if (!a.empty() && a[0] == '-')
         throw InputError("run: unknown option '" + a + "' (see armando run --help)");
       else if (case_file.empty())
@@ -100,6 +123,7 @@ int cmd_run(int argc, char** argv) {
     opt.quiet = quiet;
     opt.overwrite = overwrite;
     opt.restart_anyway = restart_anyway;
+    opt.no_memory_check = no_memory_check;
     // Past a file-size limit a write fails with EFBIG (named in the error) instead of
     // killing the process.
     std::signal(SIGXFSZ, SIG_IGN);

@@ -1,5 +1,6 @@
 #include "armando/case.hpp"
 
+#include <cstdio>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -245,6 +246,18 @@ void fill_case(Case& c, Registry& reg) {
   c.time = Params::from_yaml(root["time"], time_parameters(), c.file.string(), "time");
   if (c.time.integer("steps") == 0 && c.time.real("end_time") == 0.0)
     throw InputError(loc(root["time"], c.file), "time: give steps or end_time");
+  // A fixed step that cannot reach end_time in any reasonable number of steps is a mistake
+  // (dt = 1e-300 would mean 1e300 steps): refuse it with the figure.
+  if (c.time.integer("steps") == 0 && c.time.real("dt") > 0 &&
+      c.time.real("end_time") / c.time.real("dt") > 1e10) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf,
+                  "end_time %.6g s at a fixed dt %.6g s would take %.3g steps; give a larger "
+                  "dt, dt: 0 for the CFL rule, or time.steps",
+                  c.time.real("end_time"), c.time.real("dt"),
+                  c.time.real("end_time") / c.time.real("dt"));
+    c.time.fail("dt", buf);
+  }
 
   // Materials: a map name -> {eos: NAME, eos parameters..., specific_heat}.
   const YAML::Node mats = root["materials"];

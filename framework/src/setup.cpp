@@ -6,94 +6,23 @@
 #include <cmath>
 #include <functional>
 
+#include "region_shape.hpp"
+#include "setup_checks.hpp"
 #include "setup_external.hpp"
 
 namespace armando {
 
-namespace {
-
-using Vec = std::array<double, 3>;
-
-Vec vec3(const std::vector<double>& a, int dim, const Params& r, const std::string& key) {
-  if (a.size() != static_cast<std::size_t>(dim) && a.size() != 3)
-    r.fail(key, "needs " + std::to_string(dim) + " components for a " + std::to_string(dim) +
-                    "D case, got " + std::to_string(a.size()));
-  Vec v{0.0, 0.0, 0.0};
-  for (std::size_t k = 0; k < a.size() && k < 3; ++k) v[k] = a[k];
-  for (int k = dim; k < 3; ++k) v[k] = 0.0;
-  return v;
-}
-
-double dot(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-
-// Inside test and bounding box of one region shape.
-struct Shape {
-  Vec lo{}, hi{};
-  std::function<bool(const Vec&)> inside;
-};
-
-Shape make_shape(const Params& r, int dim) {
-  const std::string& shape = r.string("shape");
-  Shape s;
-  if (shape == "box") {
-    if (!r.given("min") || !r.given("max")) r.fail("shape", "a box needs min and max");
-    s.lo = vec3(r.reals("min"), dim, r, "min");
-    s.hi = vec3(r.reals("max"), dim, r, "max");
-    for (int k = 0; k < dim; ++k)
-      if (!(s.hi[k] > s.lo[k])) r.fail("max", "must exceed min in every component");
-    const Vec lo = s.lo, hi = s.hi;
-    s.inside = [lo, hi, dim](const Vec& p) {
-      for (int k = 0; k < dim; ++k)
-        if (p[k] < lo[k] || p[k] >= hi[k]) return false;
-      return true;
-    };
-  } else if (shape == "sphere") {
-    if (!r.given("centre") || !(r.real("radius") > 0))
-      r.fail("shape", "a sphere needs centre and radius");
-    const Vec c = vec3(r.reals("centre"), dim, r, "centre");
-    const double R = r.real("radius");
-    for (int k = 0; k < dim; ++k) {
-      s.lo[k] = c[k] - R;
-      s.hi[k] = c[k] + R;
-    }
-    s.inside = [c, R](const Vec& p) {
-      const Vec d{p[0] - c[0], p[1] - c[1], p[2] - c[2]};
-      return dot(d, d) < R * R;
-    };
-  } else if (shape == "cylinder") {
-    if (dim != 3) r.fail("shape", "a cylinder needs a 3D case (use a box in 2D)");
-    if (!r.given("centre") || !(r.real("radius") > 0) || !(r.real("length") > 0))
-      r.fail("shape", "a cylinder needs centre (of its base), radius, length and axis");
-    const Vec c = vec3(r.reals("centre"), dim, r, "centre");
-    Vec a = vec3(r.reals("axis"), dim, r, "axis");
-    const double n = std::sqrt(dot(a, a));
-    if (!(n > 0)) r.fail("axis", "must not be zero");
-    for (auto& x : a) x /= n;
-    const double R = r.real("radius"), L = r.real("length");
-    for (int k = 0; k < 3; ++k) {
-      const double e1 = c[k], e2 = c[k] + L * a[k];
-      const double ext = R * std::sqrt(std::max(0.0, 1.0 - a[k] * a[k]));
-      s.lo[k] = std::min(e1, e2) - ext;
-      s.hi[k] = std::max(e1, e2) + ext;
-    }
-    s.inside = [c, a, R, L](const Vec& p) {
-      const Vec d{p[0] - c[0], p[1] - c[1], p[2] - c[2]};
-      const double t = dot(d, a);
-      if (t < 0 || t >= L) return false;
-      const Vec q{d[0] - t * a[0], d[1] - t * a[1], d[2] - t * a[2]};
-      return dot(q, q) < R * R;
-    };
-  }
-  return s;
-}
-
-}  // namespace
+using setup::dot;
+using setup::Shape;
+using setup::Vec;
+using setup::vec3;
 
 ParticleSet make_particles(const Case& c, const std::vector<std::shared_ptr<Eos>>& eos) {
   ParticleSet ps;
   ps.dim = c.dim;
   const int dim = c.dim;
   std::vector<Shape> previous;
+  std::vector<double> dx_of_region;  // lattice spacing, 0 for files and meshes
 
   for (std::size_t ri = 0; ri < c.regions.size(); ++ri) {
     const Params& r = c.regions[ri];
@@ -101,9 +30,14 @@ ParticleSet make_particles(const Case& c, const std::vector<std::shared_ptr<Eos>
     const std::size_t first = ps.size();
 
     int mat = 0;
-    if (!r.string("material").empty())
-      mat = c.material_index(r.string("material"), SourceLocation{c.file.string(), 0, 0});
-    else if (c.materials.size() > 1 && shape != "file")
+    if (!r.string("material").empty()) {
+      const auto names = c.material_names();
+      const auto it = std::find(names.begin(), names.end(), r.string("material"));
+      if (it == names.end())
+        r.fail("material",
+               "'" + r.string("material") + "' is not defined; materials: " + join(names));
+      mat = static_cast<int>(it - names.begin());
+    } else if (c.materials.size() > 1 && shape != "file")
       r.fail("material", "name the region's material (the case defines several)");
     const double rho0 =
         r.real("rho") > 0 ? r.real("rho") : eos[static_cast<std::size_t>(mat)]->reference_density();
@@ -113,14 +47,17 @@ ParticleSet make_particles(const Case& c, const std::vector<std::shared_ptr<Eos>
       std::filesystem::path path = r.string("path");
       if (path.is_relative()) path = c.dir / path;
       load_external(shape, path, r, c, mat, rho0, ps);
+      dx_of_region.push_back(shape == "mesh" ? r.real("dx") : 0.0);
     } else {
       const double dx = r.real("dx");
       if (!(dx > 0)) r.fail("dx", "a lattice region needs dx > 0");
-      const Shape s = make_shape(r, dim);
+      const Shape s = setup::make_shape(r, dim);
       const double half = r.string("offset") == "cell" ? 0.5 : 0.0;
-      std::array<long, 3> n{1, 1, 1};
-      for (int k = 0; k < dim; ++k)
-        n[k] = static_cast<long>(std::floor((s.hi[k] - s.lo[k]) / dx + 1e-9 + (1.0 - half)));
+      // The counts were checked against the memory before (estimate_setup), so they fit.
+      const auto nd = setup::lattice_counts(s, dim, dx, half);
+      const std::array<long, 3> n{static_cast<long>(nd[0]), static_cast<long>(nd[1]),
+                                  static_cast<long>(nd[2])};
+      std::size_t overlapping = 0;
       const double h = r.real("h") > 0 ? r.real("h") : r.real("h_factor") * dx;
       const double mass = r.real("mass") > 0 ? r.real("mass") : rho0 * std::pow(dx, dim);
       const bool exclusive = r.boolean("exclusive");
@@ -133,9 +70,9 @@ ParticleSet make_particles(const Case& c, const std::vector<std::shared_ptr<Eos>
               p[k] = s.lo[k] + (static_cast<double>(idx[k]) + half) * dx;
             if (!s.inside(p)) continue;
             bool taken = false;
-            if (exclusive)
-              for (const auto& prev : previous) taken = taken || prev.inside(p);
-            if (taken) continue;
+            for (const auto& prev : previous) taken = taken || prev.inside(p);
+            if (taken && exclusive) continue;
+            if (taken) ++overlapping;
             const std::size_t i = ps.add_real();
             for (int k = 0; k < 3; ++k) ps.x[k][i] = p[k];
             ps.m[i] = mass;
@@ -144,10 +81,16 @@ ParticleSet make_particles(const Case& c, const std::vector<std::shared_ptr<Eos>
             ps.material[i] = mat;
           }
       previous.push_back(s);
+      if (overlapping > 0)
+        spdlog::warn(
+            "particles[{}] ({}): {} particles lie inside an earlier region and are kept "
+            "(exclusive: false): there the two regions' masses add up",
+            ri, shape, overlapping);
+      dx_of_region.push_back(dx);
     }
     if (ps.size() == first)
-      throw InputError(SourceLocation{c.file.string(), 0, 0},
-                       "particles[" + std::to_string(ri) + "] (" + shape + ") holds no particle");
+      r.fail("shape", "particles[" + std::to_string(ri) + "] (" + shape +
+                          ") holds no particle (is dx larger than the region?)");
 
     // Per-region initial fields.
     const Vec v0 = r.reals("v").empty() ? Vec{0, 0, 0} : vec3(r.reals("v"), dim, r, "v");
@@ -200,6 +143,7 @@ ParticleSet make_particles(const Case& c, const std::vector<std::shared_ptr<Eos>
     }
   }
   for (std::size_t i = 0; i < ps.size(); ++i) ps.id[i] = i;
+  check_particle_setup(c, ps, dx_of_region);
   return ps;
 }
 

@@ -22,6 +22,7 @@
 #include "armando/parallel_errors.hpp"
 #include "armando/run_log.hpp"
 #include "armando/setup.hpp"
+#include "armando/setup_estimate.hpp"
 #include "armando/stress_state.hpp"
 #include "armando/temperature.hpp"
 #include "restart_check.hpp"
@@ -159,6 +160,8 @@ Simulation::Simulation(const Case& c, Registry& reg, const RunOptions& opt) : ca
     if (tp.real("dt") > 0) dt_ = tp.real("dt");
     spdlog::info("restarting from {} at step {}, t = {:.6g} s", opt.restart.string(), step_, time_);
   } else {
+    const SetupEstimate est = estimate_setup(c);
+    check_memory(est, opt.no_memory_check);
     ps_ = make_particles(c, eos_);
     const GhostContext gc{time_, table_.support(), &table_};
     for (auto& b : boundaries_) b->setup(ps_, gc);
@@ -188,6 +191,7 @@ Simulation::Simulation(const Case& c, Registry& reg, const RunOptions& opt) : ca
   info.case_name = c.name;
   info.case_text = c.resolved_yaml();
   info.materials = c.material_names();
+  if (!opt.restart.empty()) info.restart_step = step_;
   for (const auto& w : c.writers) {
     ActiveWriter aw;
     aw.writer = build<Writer>(c, w.model, reg);

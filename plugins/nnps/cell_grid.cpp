@@ -6,6 +6,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "armando/error.hpp"
+
 namespace armando::nnps {
 namespace {
 
@@ -48,7 +50,16 @@ void CellGrid::build(const ParticleSet& ps, std::size_t count, int dim, const Bo
     throw std::length_error("CellGrid: too many particles for 32-bit indices");
   dim_ = dim;
   double extent_max = 0.0;
-  for (int d = 0; d < dim; ++d) extent_max = std::max(extent_max, box.hi[d] - box.lo[d]);
+  for (int d = 0; d < dim; ++d) {
+    // Particles at +-1e308 (a run that blew up, a bad file) span an infinite box: no edge
+    // makes a finite grid of it, and the enlargement below would never end.
+    if (!std::isfinite(box.hi[d] - box.lo[d]))
+      throw RunError("neighbour search: the particles span axis " + std::to_string(d + 1) +
+                     " from " + std::to_string(box.lo[d]) + " to " + std::to_string(box.hi[d]) +
+                     " m, more than a double can hold; a particle has flown off (check the "
+                     "time step and the initial positions)");
+    extent_max = std::max(extent_max, box.hi[d] - box.lo[d]);
+  }
   if (!(edge > 0.0) || !std::isfinite(edge)) edge = extent_max > 0.0 ? extent_max : 1.0;
 
   // Enlarge the edge until the cell count fits (a sparse set must not cost a dense grid).
@@ -57,6 +68,8 @@ void CellGrid::build(const ParticleSet& ps, std::size_t count, int dim, const Bo
     double total = 1.0;
     for (int d = 0; d < dim; ++d) total *= axis_cells(box.hi[d] - box.lo[d], edge);
     if (total <= static_cast<double>(max_cells)) break;
+    if (!std::isfinite(total) || !std::isfinite(edge))
+      throw RunError("neighbour search: no cell size fits the particles' extent");
     edge *= std::max(1.01, std::pow(total / static_cast<double>(max_cells), 1.0 / dim));
   }
   edge_ = edge;

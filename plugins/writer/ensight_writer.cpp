@@ -4,6 +4,9 @@
 // snapshot's data files exist, so it never names a missing file.
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "armando/error.hpp"
@@ -73,11 +76,28 @@ class EnsightWriter final : public Writer {
   }
   EnsightWriter(const Params& p, const ModelContext&) : binary_(p.string("format") == "binary") {}
 
+  void open(const RunInfo& info) override {
+    Writer::open(info);
+    if (info.restart_step >= 0) read_earlier_index(info.restart_step);
+  }
+
   void write(const Frame& f) override {
     const ParticleSet& ps = f.ps;
     std::vector<OutputField> fields = select_fields(ps, info_.fields, "writer 'ensight'");
     std::vector<Variable> vars = variables(fields);
-    if (steps_.empty()) {
+    if (earlier_ > 0) {
+      // The first snapshot after a restart: the earlier run's entries stay when they have
+      // the same variables (else their files lack some: the index starts again), and those
+      // at or after this step are superseded.
+      std::vector<std::string> names;
+      for (const auto& v : vars) names.push_back(v.name);
+      if (names != earlier_vars_) earlier_ = 0;
+      while (earlier_ > 0 && steps_[earlier_ - 1] >= f.step) --earlier_;
+      steps_.resize(earlier_);
+      times_.resize(earlier_);
+      earlier_ = 0;
+    }
+    if (steps_.empty() || vars_.empty()) {
       vars_ = vars;
     } else if (!same(vars, vars_)) {
       throw RunError(
@@ -200,6 +220,40 @@ class EnsightWriter final : public Writer {
     return static_cast<int>(ps.n_real);
   }
 
+  // The time set of the .case an earlier run left here: its steps up to `upto` whose
+  // geometry file exists, and its variable names. A file that is not ours is ignored.
+  void read_earlier_index(long upto) {
+    std::ifstream in(info_.output_dir / (stem() + ".case"));
+    if (!in) return;
+    std::string line, section;
+    std::vector<long> steps;
+    std::vector<double> times;
+    while (std::getline(in, line)) {
+      std::istringstream ls(line);
+      if (line.rfind("VARIABLE", 0) == 0 || line.rfind("TIME", 0) == 0 ||
+          line.rfind("GEOMETRY", 0) == 0 || line.rfind("FORMAT", 0) == 0) {
+        section = line.substr(0, line.find_first_of(" \r"));
+      } else if (line.rfind("filename numbers:", 0) == 0 || line.rfind("time values:", 0) == 0) {
+        section = line.substr(0, line.find(':'));
+      } else if (section == "VARIABLE" && line.find(" per node: 1 ") != std::string::npos) {
+        std::string kind, per, node, set, name;
+        ls >> kind >> per >> node >> set >> name;
+        earlier_vars_.push_back(name);
+      } else if (section == "filename numbers") {
+        for (long v; ls >> v;) steps.push_back(v);
+      } else if (section == "time values") {
+        for (double v; ls >> v;) times.push_back(v);
+      }
+    }
+    if (steps.size() != times.size()) return;
+    for (std::size_t i = 0; i < steps.size(); ++i)
+      if (steps[i] <= upto && std::filesystem::exists(file_for("geo", number(steps[i])))) {
+        steps_.push_back(steps[i]);
+        times_.push_back(times[i]);
+      }
+    earlier_ = steps_.size();
+  }
+
   void write_case() const {
     std::string s =
         "FORMAT\ntype: ensight gold\n\nGEOMETRY\nmodel: 1 " + pattern("geo") + "\n\nVARIABLE\n";
@@ -223,6 +277,8 @@ class EnsightWriter final : public Writer {
   bool binary_;
   std::vector<Variable> vars_;
   std::vector<long> steps_;
+  std::size_t earlier_ = 0;  // leading entries of steps_ from the run before a restart
+  std::vector<std::string> earlier_vars_;
   std::vector<double> times_;
 };
 

@@ -4,8 +4,11 @@
 // per_snapshot: false gathers the run in one <case>.h5 that appears at the end of the run
 // (until then it lives under its temporary name), with the XDMF beside it.
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <memory>
 #include <optional>
+#include <sstream>
 
 #include "armando/io/atomic_file.hpp"
 #include "armando/io/fields.hpp"
@@ -18,6 +21,7 @@ namespace {
 struct XdmfEntry {
   std::string file;  // HDF5 file name, relative to the XDMF's folder
   SnapshotRecord rec;
+  std::string earlier;  // a run before a restart: its <Grid> block as that run wrote it
 };
 
 std::string data_item(const XdmfEntry& e, const std::string& path, const std::string& dims,
@@ -32,6 +36,10 @@ std::string xdmf_text(const std::vector<XdmfEntry>& entries) {
       "  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
   char t[40];
   for (const auto& e : entries) {
+    if (!e.earlier.empty()) {
+      s += e.earlier;
+      continue;
+    }
     const std::string n = std::to_string(e.rec.count);
     std::snprintf(t, sizeof t, "%.17g", e.rec.time);
     s += "   <Grid Name=\"step_" + std::to_string(e.rec.step) + "\" GridType=\"Uniform\">\n";
@@ -77,7 +85,16 @@ class Hdf5Writer final : public Writer {
     }
   }
 
+  void open(const RunInfo& info) override {
+    Writer::open(info);
+    if (info.restart_step >= 0) read_earlier_index(info.restart_step);
+  }
+
   void write(const Frame& f) override {
+    // After a restart the earlier run's snapshots at or after this step are superseded.
+    while (!entries_.empty() && !entries_.back().earlier.empty() &&
+           entries_.back().rec.step >= f.step)
+      entries_.pop_back();
     std::vector<OutputField> fields = select_fields(f.ps, info_.fields, "writer 'hdf5'");
     // The XDMF geometry needs positions, whatever the selection.
     if (fields.empty() || fields.front().name != "position")
@@ -87,12 +104,12 @@ class Hdf5Writer final : public Writer {
       std::snprintf(name, sizeof name, "_%06ld.h5", f.step);
       const std::string file = stem() + name;
       SnapshotFile h5(info_.output_dir / file, info_);
-      entries_.push_back({file, h5.add(f, fields)});
+      entries_.push_back({file, h5.add(f, fields), {}});
       h5.commit();
       write_xdmf();
     } else {
       if (!run_file_)
-        run_file_ = std::make_unique<SnapshotFile>(info_.output_dir / (stem() + ".h5"), info_);
+        run_file_ = std::make_unique<SnapshotFile>(info_.output_dir / run_file_name(), info_);
       // A write that fails half-way leaves HDF5's metadata unusable, and the snapshots before
       // it with it: check for room first (twice the last snapshot's size), and on a shortage
       // end the run with the file as it stands.
@@ -108,7 +125,7 @@ class Hdf5Writer final : public Writer {
                        " bytes) would pass " + shortage + "; the file keeps the " +
                        std::to_string(entries_.size()) + " snapshots before it");
       }
-      entries_.push_back({stem() + ".h5", run_file_->add(f, fields)});
+      entries_.push_back({run_file_name(), run_file_->add(f, fields), {}});
       run_file_->flush();
       last_growth_ = run_file_->size() - before;
     }
@@ -123,6 +140,43 @@ class Hdf5Writer final : public Writer {
 
  private:
   std::string stem() const { return info_.case_name.empty() ? "particles" : info_.case_name; }
+  // One file per run; a restarted run writes its own (<case>_from_<step>.h5), so the file of
+  // the run before, which the XDMF still names, is never replaced.
+  std::string run_file_name() const {
+    if (info_.restart_step < 0) return stem() + ".h5";
+    char name[64];
+    std::snprintf(name, sizeof name, "_from_%06ld.h5", info_.restart_step);
+    return stem() + name;
+  }
+
+  // The <Grid> blocks of the XDMF an earlier run left here, up to step `upto`, whose HDF5
+  // file still exists (the layout xdmf_text writes; anything else is ignored).
+  void read_earlier_index(long upto) {
+    std::ifstream in(info_.output_dir / (stem() + ".xdmf"));
+    if (!in) return;
+    std::stringstream ss;
+    ss << in.rdbuf();
+    const std::string text = ss.str();
+    const std::string open_tag = "   <Grid Name=\"step_", close_tag = "   </Grid>\n";
+    for (std::size_t at = text.find(open_tag); at != std::string::npos;
+         at = text.find(open_tag, at + 1)) {
+      const std::size_t end = text.find(close_tag, at);
+      if (end == std::string::npos) break;
+      const std::string block = text.substr(at, end + close_tag.size() - at);
+      long step = -1;
+      if (std::sscanf(block.c_str() + open_tag.size(), "%ld", &step) != 1 || step > upto) continue;
+      const std::size_t item = block.find("Format=\"HDF\">");
+      if (item == std::string::npos) continue;
+      const std::size_t from = item + 13, colon = block.find(':', from);
+      if (colon == std::string::npos ||
+          !std::filesystem::exists(info_.output_dir / block.substr(from, colon - from)))
+        continue;
+      XdmfEntry e;
+      e.rec.step = step;
+      e.earlier = block;
+      entries_.push_back(std::move(e));
+    }
+  }
   void write_xdmf() const {
     write_file_atomic(info_.output_dir / (stem() + ".xdmf"), xdmf_text(entries_));
   }

@@ -437,6 +437,22 @@ TEST(LinkedList, DegenerateSets) {
   expect_same(direct_pairs(sparse), search(*grid, sparse));
 }
 
+TEST(LinkedList, OverflowingExtentIsAnErrorNotAHang) {
+  // Two particles at +-1.7e308: the box's extent is infinite. This used to spin forever
+  // enlarging the cell edge; now it is a RunError naming the axis.
+  ParticleSet ps = make_set(Layout::random, 2, 10, false, 5u);
+  ps.x[0][0] = 1.7e308;
+  ps.x[0][1] = -1.7e308;
+  auto grid = make_nnps("linked_list", "{}");
+  try {
+    grid->build(ps, kKappa);
+    FAIL() << "no error";
+  } catch (const armando::RunError& e) {
+    EXPECT_NE(std::string(e.what()).find("more than a double can hold"), std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(LinkedList, RejectsBadParameters) {
   EXPECT_THROW(make_nnps("linked_list", "{refresh: 0}"), armando::InputError);
   EXPECT_THROW(make_nnps("linked_list", "{skin: -0.1}"), armando::InputError);

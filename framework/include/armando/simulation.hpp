@@ -54,6 +54,7 @@ struct RunOptions {
   std::filesystem::path restart;     // checkpoint to continue from
   bool overwrite = false;            // clear an earlier run's outputs in the folder first
   bool restart_anyway = false;       // restart with a changed case or missing state
+  bool no_memory_check = false;      // build the particles even past the memory estimate
   bool quiet = false;
 };
 

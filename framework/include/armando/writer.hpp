@@ -16,6 +16,9 @@ struct RunInfo {
   std::string case_text;               // the resolved case as YAML, for metadata
   std::vector<std::string> materials;  // material names by index
   std::vector<std::string> fields;     // field selection, empty = all
+  // The step a restarted run continues from (-1: a fresh run). A writer with an index file
+  // (.case, .xdmf) in the folder keeps the earlier run's entries up to this step.
+  long restart_step = -1;
 };
 
 struct Frame {

@@ -69,6 +69,22 @@ ParticleSet read_particle_file(const std::filesystem::path& path,
   return read_snapshot_group(f, steps.back(), material_names, c);
 }
 
+std::size_t particle_file_count(const std::filesystem::path& path) {
+  const h5::Ctx c{path, false};
+  h5::Handle f = h5::open_file(path, c);
+  std::string group = "particles";
+  if (!h5::exists(f, group)) {
+    const auto steps = steps_in(f, c);
+    if (steps.empty())
+      c.fail("neither '/particles' nor '/snapshots' found: not an armando particle file");
+    group = "snapshots/" + snapshot_group_name(steps.back());
+  }
+  h5::Handle g = h5::open_group(f, group, c);
+  if (!h5::exists(g, "position")) c.fail("no 'position' dataset: not an armando particle file");
+  const auto shape = h5::dataset_shape(g, "position", c);
+  return shape.empty() ? 0 : shape[0];
+}
+
 std::vector<long> snapshot_steps(const std::filesystem::path& path) {
   const h5::Ctx c{path, false};
   h5::Handle f = h5::open_file(path, c);

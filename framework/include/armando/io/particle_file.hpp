@@ -29,6 +29,10 @@ void write_particle_file(const std::filesystem::path& path, const ParticleSet& p
 ParticleSet read_particle_file(const std::filesystem::path& path,
                                std::vector<std::string>* material_names = nullptr);
 
+// Particles in the file's /particles group (or its last snapshot), read from the dataset's
+// shape alone: cheap, for estimates before a run. InputError naming the file otherwise.
+std::size_t particle_file_count(const std::filesystem::path& path);
+
 // Steps held by an hdf5-writer file, ascending (empty for a plain particle file).
 std::vector<long> snapshot_steps(const std::filesystem::path& path);
 // One snapshot of an hdf5-writer file. InputError listing the steps held if absent.

@@ -1,0 +1,42 @@
+// Before any particle is made: how many particles a case's regions hold and the memory a run
+// of them needs, so a case that cannot fit is refused with the figures instead of allocating
+// until the machine runs out.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "armando/case.hpp"
+
+namespace armando {
+
+struct SetupEstimate {
+  std::vector<double> region_particles;  // per `particles:` entry (lattices: counted, not made)
+  double particles = 0;
+  double bytes = 0;            // resident memory of a run of them
+  double available_bytes = 0;  // what this process may still use (0: unknown)
+};
+
+// Resident bytes of a run per particle and the fixed part, from peak RSS of the 3D gas sphere
+// at 65,752 and 268,096 particles (55.4 and 180.2 MiB: 647 B a particle; `armando run
+// configs/gas_sphere_3d.yaml --set particles.0.dx=0.004` then 0.0025). Rounded up.
+inline constexpr double estimate_bytes_per_particle = 700.0;
+inline constexpr double estimate_base_bytes = 40.0 * 1048576.0;
+
+// Count the particles of every region (lattices from their shape and dx, particle files from
+// their dataset shape, meshes from their volume) and the memory. InputError for a region that
+// is ill-defined (the same checks the setup makes) or whose count overflows.
+SetupEstimate estimate_setup(const Case& c);
+
+// Memory this process can still take: MemAvailable, the cgroup's limit and RLIMIT_AS, the
+// least of them (0 when none can be read).
+double available_memory_bytes();
+
+// InputError with the estimate when it exceeds the available memory (unless `allow`).
+void check_memory(const SetupEstimate& e, bool allow);
+
+// "12,345 particles, about 48 MiB (7.8 GiB available)".
+std::string describe_estimate(const SetupEstimate& e);
+
+}  // namespace armando
