@@ -189,3 +189,210 @@ cases:
              "--case", "cavity_re100"]
       set: ["particles.0.dx=0.05", "time.dt=1.4e-3", "time.end_time=5.0",
             "output.writers.0.every=1000"]
+
+  # Issue 16 item 4: the shock tube beyond the book. The same 400 particles and closed tube
+  # as `sod`, with the smoothing length following the density, h = 2 (m/rho) (as on the
+  # book's right side, h = 2 dx; 0.0038 instead of 0.015 on the dense side), which sharpens
+  # the fan, the contact and the shock; dt 0.001 for the smaller h (dt 0.005 breaks CFL).
+  - name: sod_adaptive_h
+    description: >
+      The Liu & Liu shock tube (as `sod`: 400 particles, closed ends, signal-velocity
+      viscosity alpha 1 beta 2, summation density) with h = 2 (m/rho) following the density
+      and dt 0.001 (200 steps to t = 0.2); mean |rho - rho_exact| over -0.4 <= x <= 0.4.
+    config: configs/sod.yaml
+    set: ["smoothing={{type: density, factor: 2.0}}", "time.dt=0.001", "time.steps=200",
+          "output.writers.0.every=200"]
+    snapshot: "*_000200.csv"
+    compare: validation/sod/compare_sod.py
+    args: ["{csv}", "--t", "0.2", "--max-mean-rho-error", "8e-3",
+           "--json", "{json}", "--plot", "{plot}", "--case", "sod_adaptive_h"]
+    tolerance: >-
+      Liu & Liu's (2003) own code gives 1.6e-2 on this tube at 400 particles; the issue's
+      target for a better scheme at the same resolution is half of it, 8e-3.
+    quick: {}                       # 400 particles, 200 steps: seconds
+
+  # The book's own scheme beside it, as a reference row: summation density, constant
+  # h = 0.015, Monaghan (1992) viscosity alpha = beta = 1, dt 0.005 (the tube closed as in
+  # `sod`: with the book's free ends dt 0.005 breaks CFL at the vacuum front).
+  - name: sod_book_scheme
+    description: >
+      The Liu & Liu shock tube with the book's scheme: summation density, constant h 0.015,
+      Monaghan (1992) artificial viscosity alpha = beta = 1, dt 0.005 (40 steps), closed ends.
+    config: configs/sod.yaml
+    set: ["terms.1={{type: artificial_viscosity, alpha: 1.0, beta: 1.0}}"]
+    snapshot: "*_000040.csv"
+    compare: validation/sod/compare_sod.py
+    args: ["{csv}", "--t", "0.2", "--max-mean-rho-error", "1.6e-2",
+           "--json", "{json}", "--plot", "{plot}", "--case", "sod_book_scheme"]
+    tolerance: >-
+      The book's code with this scheme gives 1.6e-2 (Liu & Liu 2003, the shock-tube example):
+      the reference row must do at least as well as the code it reproduces.
+    quick: {}
+
+  - name: sedov3d
+    description: >
+      Spherical Sedov-Taylor blast: E = 1 in a uniform gas rho0 = 1, gamma 1.4, t = 0.03
+      (R = 0.2540), a free gas ball of radius 0.4; full dx 0.02 (33,398 particles, 1,200
+      steps), quick dx 0.04 (4,169 particles, 300 steps). Shock radius from the peak of the
+      binned density (bins of about dx/2) and the mean density-profile error inside R.
+    config: configs/sedov_3d.yaml
+    snapshot: "*_001200.csv"
+    compare: validation/sedov/compare_sedov.py
+    args: ["{csv}", "--t", "0.03", "--E", "1.0", "--rho0", "1.0", "--gamma", "1.4", "--dim", "3",
+           "--nbins", "40", "--max-shock-radius-error", "0.05", "--max-profile-error", "0.1",
+           "--json", "{json}", "--plot", "{plot}", "--case", "sedov3d"]
+    tolerance: >-
+      SPH blast waves reach the self-similar radius within a few per cent while the shell
+      stays below the exact 6 rho0 (Rosswog 2009, Springel 2010): 5 % on R; the shell is
+      smoothed over ~2h (0.2 R at the full resolution), 0.1 rho_shock on the mean profile error.
+    quick:
+      snapshot: "*_000300.csv"
+      set: ["particles.0.dx=0.04", "particles.0.heat_sigma=0.04",
+            "particles.0.heat_peak_e=992.0880615", "time.dt=1.0e-4", "time.steps=300",
+            "output.writers.0.every=300"]
+      args: ["{csv}", "--t", "0.03", "--E", "1.0", "--rho0", "1.0", "--gamma", "1.4", "--dim", "3",
+             "--nbins", "20", "--max-shock-radius-error", "0.05", "--max-profile-error", "0.1",
+             "--json", "{json}", "--plot", "{plot}", "--case", "sedov3d"]
+
+  # Issue 16 item 4: the 2D blast's peak density within 15 % of the exact 6 at the full
+  # resolution (configs/sedov_2d.yaml, dx 0.01). Full suite only.
+  - name: sedov2d_peak
+    description: >
+      The cylindrical blast of `sedov2d` at its full resolution (dx 0.01, 7,860 particles):
+      the peak of the binned density (100 bins to 1.5 R) against the exact post-shock 6 rho0.
+    config: configs/sedov_2d.yaml
+    snapshot: "*_002000.csv"
+    compare: validation/sedov/compare_sedov.py
+    args: ["{csv}", "--t", "0.1", "--E", "1.0", "--rho0", "1.0", "--gamma", "1.4", "--dim", "2",
+           "--max-shock-radius-error", "0.05", "--max-peak-density-deficit", "0.15",
+           "--json", "{json}", "--plot", "{plot}", "--case", "sedov2d_peak"]
+    tolerance: >-
+      The issue's target: the peak within 15 % of 6 rho0. SPH smooths the shell over ~2h
+      and the exact shell is thin (rho falls from 6 to 3 rho0 within 0.055 R), so the peak
+      rises only with resolution (Rosswog 2009, Springel 2010 show it below 6 too).
+    expected: fail
+    known_issue: >-
+      At dx = 0.01 (R/dx = 32) the binned peak is 4.51 (75 % of 6; 25 % low): the shell
+      (6 rho0 to 3 rho0 within 0.055 R) is 1.6 kernel supports wide. Not reached at this
+      resolution (validation/README.md, sedov2d_peak).
+    quick: false
+
+  - name: hugoniot_mercury
+    description: >
+      Shock Hugoniot of mercury (shock EOS rho0 13540, c0 1490, s 2.047, Gamma0 1.96): two
+      1D columns meet at +-u_p = 300 m/s, so x = 0 is a rigid piston; U_s = c0 + s u_p =
+      2104.1 m/s, rho1 = 15791.5 kg/m^3, p1 = 8.547 GPa. Full dx 10 um (2,000 particles,
+      4,000 steps), quick 40 um.
+    config: configs/hugoniot_mercury_1d.yaml
+    snapshot: "*_004000.csv"
+    compare: validation/hugoniot/compare_hugoniot.py
+    args: ["{out}/hugoniot_mercury_1d_002000.csv", "{csv}", "--t", "1.5e-6", "3e-6",
+           "--rho0", "13540", "--c0", "1490", "--s", "2.047", "--up", "300",
+           "--max-us-error", "0.02", "--max-p-error", "0.02", "--max-compression-error", "0.02",
+           "--json", "{json}", "--plot", "{plot}", "--case", "hugoniot_mercury"]
+    tolerance: >-
+      The jumps are conservation laws, which a conservative scheme meets to its shock-width
+      error; the reference line is a fit to measured points (Marsh 1980), and published fits
+      for mercury differ by more (s 1.79 against 2.047: U_s 3.7 % apart at this u_p): 2 % on
+      U_s, on p1 and on the compression rho1 - rho0.
+    env: {OMP_NUM_THREADS: "1"}
+    quick:
+      snapshot: "*_001000.csv"
+      set: ["particles.0.dx=4.0e-5", "particles.1.dx=4.0e-5", "time.dt=3.0e-9", "time.steps=1000",
+            "output.writers.0.every=500"]
+      args: ["{out}/hugoniot_mercury_1d_000500.csv", "{csv}", "--t", "1.5e-6", "3e-6",
+             "--rho0", "13540", "--c0", "1490", "--s", "2.047", "--up", "300",
+             "--max-us-error", "0.02", "--max-p-error", "0.02", "--max-compression-error", "0.02",
+             "--json", "{json}", "--plot", "{plot}", "--case", "hugoniot_mercury"]
+
+  - name: hugoniot_copper
+    description: >
+      Shock Hugoniot of copper, hydrodynamic (shock EOS rho0 8930, c0 3940, s 1.49, Gamma0
+      2.0): two 1D columns meet at +-u_p = 500 m/s; U_s = 4685 m/s, rho1 = 9996.9 kg/m^3,
+      p1 = 20.92 GPa. Full dx 10 um (2,000 particles, 3,000 steps), quick 40 um.
+    config: configs/hugoniot_copper_1d.yaml
+    snapshot: "*_003000.csv"
+    compare: validation/hugoniot/compare_hugoniot.py
+    args: ["{out}/hugoniot_copper_1d_001500.csv", "{csv}", "--t", "0.6e-6", "1.2e-6",
+           "--rho0", "8930", "--c0", "3940", "--s", "1.49", "--up", "500",
+           "--max-us-error", "0.02", "--max-p-error", "0.02", "--max-compression-error", "0.02",
+           "--json", "{json}", "--plot", "{plot}", "--case", "hugoniot_copper"]
+    tolerance: >-
+      The jumps are conservation laws, which a conservative scheme meets to its shock-width
+      error; the reference line is a fit to measured points (Marsh 1980; Steinberg 1996):
+      2 % on U_s, on p1 and on the compression rho1 - rho0, as for mercury.
+    env: {OMP_NUM_THREADS: "1"}
+    quick:
+      snapshot: "*_000750.csv"
+      set: ["particles.0.dx=4.0e-5", "particles.1.dx=4.0e-5", "time.dt=1.6e-9", "time.steps=750",
+            "output.writers.0.every=375"]
+      args: ["{out}/hugoniot_copper_1d_000375.csv", "{csv}", "--t", "0.6e-6", "1.2e-6",
+             "--rho0", "8930", "--c0", "3940", "--s", "1.49", "--up", "500",
+             "--max-us-error", "0.02", "--max-p-error", "0.02", "--max-compression-error", "0.02",
+             "--json", "{json}", "--plot", "{plot}", "--case", "hugoniot_copper"]
+
+  - name: free_fall
+    description: >
+      Patch test: a pressure-free 2D cloud (gas at e = 0) falls from rest under g = 9.81 m/s^2
+      for 0.2 s (800 steps); every particle against y0 - g t^2/2 and v = -g (t - dt/2) (the
+      leap-frog's stored half-step velocity). Quick 20 x 20 particles, full 40 x 40.
+    config: configs/free_fall_2d.yaml
+    snapshot: "*_000800.csv"
+    compare: validation/free_fall/compare_free_fall.py
+    args: ["{out}/free_fall_2d_000000.csv", "{csv}", "--t", "0.2", "--dt", "2.5e-4",
+           "--g", "0", "-9.81", "--max-rel-error", "1e-10",
+           "--json", "{json}", "--plot", "{plot}", "--case", "free_fall"]
+    tolerance: >-
+      Exact: the leap-frog integrates a constant acceleration without truncation error and
+      no pair force acts (p = 0, no approaching pairs), so only round-off remains (800 steps
+      x 1e-16); 1e-10 of the fall is round-off with margin, a missing half kick is 1e-3.
+    env: {OMP_NUM_THREADS: "1"}
+    quick: {}
+    full:
+      set: ["particles.0.dx=0.0025"]
+
+  - name: lattice_rest
+    description: >
+      Patch test: a 2D lattice of gas at uniform rho 1, p 0.4 in a closed box of free-slip
+      ghost walls, no gravity, 1,000 steps (1.3 sound crossings): velocities, density and
+      energy must stay at their initial values. Quick 20 x 20 particles, full 40 x 40.
+    config: configs/lattice_rest_2d.yaml
+    snapshot: "*_001000.csv"
+    compare: validation/lattice_rest/compare_lattice_rest.py
+    args: ["{out}/lattice_rest_2d_000000.csv", "{csv}", "--dx", "0.005", "--c0", "0.748",
+           "--max-rel-error", "1e-10", "--json", "{json}", "--plot", "{plot}",
+           "--case", "lattice_rest"]
+    tolerance: >-
+      Exact: the pair forces are antisymmetric and a uniform lattice continued by mirror
+      images is symmetric about every particle, so they cancel and only round-off remains
+      (1,000 steps x 1e-16); 1e-10 of c0, rho0, e0 and dx.
+    env: {OMP_NUM_THREADS: "1"}
+    quick: {}
+    full:
+      set: ["particles.0.dx=0.0025"]
+      args: ["{out}/lattice_rest_2d_000000.csv", "{csv}", "--dx", "0.0025", "--c0", "0.748",
+             "--max-rel-error", "1e-10", "--json", "{json}", "--plot", "{plot}",
+             "--case", "lattice_rest"]
+
+  - name: hydrostatic_tank
+    description: >
+      Water (polynomial EOS, c0 20 m/s) 0.1 m wide and 0.2 m deep in an open tank of ghost
+      walls under gravity, settled for 0.6 s (a laminar viscosity damps the column's
+      ringing); layer pressures, averaged over the last 5 snapshots (one acoustic period),
+      against rho0 g (H - y) below the top 2.5 layers. Full dx 10 mm (200 particles, 12,000
+      steps), quick dx 20 mm (50 particles, 3,000 steps).
+    config: configs/hydrostatic_tank_2d.yaml
+    snapshot: "*_012000.csv"
+    compare: validation/hydrostatic/compare_hydrostatic.py
+    args: ["{out}", "--last", "5", "--dx", "0.01", "--max-rms-error", "0.01", "--max-rel-error", "0.02",
+           "--json", "{json}", "--plot", "{plot}", "--case", "hydrostatic_tank"]
+    tolerance: >-
+      Adami, Hu & Adams (2012), whose wall pressure the ghosts follow, show a settled tank on
+      the hydrostatic line within plotting accuracy; the limits are the project's ghost-wall
+      test's (2 % of the local rho0 g (H - y) at any interior layer) and 1 % of rho0 g H rms.
+    env: {OMP_NUM_THREADS: "1"}
+    quick:
+      snapshot: "*_003000.csv"
+      set: ["particles.0.dx=0.02", "time.dt=2.0e-4", "time.steps=3000", "output.writers.0.every=50"]
+      args: ["{out}", "--last", "5", "--dx", "0.02", "--max-rms-error", "0.01", "--max-rel-error", "0.02",
+             "--json", "{json}", "--plot", "{plot}", "--case", "hydrostatic_tank"]

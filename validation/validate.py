@@ -63,7 +63,8 @@ def run_job(job, a, suite):
     os.makedirs(job.out, exist_ok=True)
     os.makedirs(job.res_dir, exist_ok=True)
     cmd = subst(s["run"], values)
-    for kv in list(s["set"]) + list(a.set or []):
+    # the suite's set entries take placeholders (and {{ }} for a brace) as run and args do
+    for kv in subst(s["set"], values) + list(a.set or []):
         cmd += ["--set", str(kv)]
     env = dict(os.environ)
     if a.jobs > 1 and "OMP_NUM_THREADS" not in s["env"]:

@@ -44,6 +44,9 @@ def parse_args(argv):
                     help="tolerance on |R_run - R_exact| / R_exact (default 0.05)")
     ap.add_argument("--max-profile-error", type=float,
                     help="tolerance on the mean normalised density profile error (default: report only)")
+    ap.add_argument("--max-peak-density-deficit", type=float,
+                    help="tolerance on 1 - (peak binned density)/(exact post-shock density) "
+                         "(default: report only)")
     ap.add_argument("--plot", help="write a PNG (density, radial velocity, pressure vs r)")
     ap.add_argument("--json", help="write the metrics as JSON")
     ap.add_argument("--case", default="sedov", help="case name recorded in the JSON")
@@ -145,6 +148,9 @@ def main(argv=None):
     checks = [mx.check("shock_radius_rel_error", m["shock_radius_rel_error"], a.max_shock_radius_error)]
     if a.max_profile_error is not None:
         checks.append(mx.check("mean_density_profile_error", prof_err, a.max_profile_error))
+    m["peak_density_deficit"] = 1.0 - m["peak_density_ratio"]
+    if a.max_peak_density_deficit is not None:
+        checks.append(mx.check("peak_density_deficit", m["peak_density_deficit"], a.max_peak_density_deficit))
 
     plots = []
     if a.plot:
