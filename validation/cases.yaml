@@ -396,3 +396,50 @@ cases:
       set: ["particles.0.dx=0.02", "time.dt=2.0e-4", "time.steps=3000", "output.writers.0.every=50"]
       args: ["{out}", "--last", "5", "--dx", "0.02", "--max-rms-error", "0.01", "--max-rel-error", "0.02",
              "--json", "{json}", "--plot", "{plot}", "--case", "hydrostatic_tank"]
+
+  - name: rigid_rotation
+    description: >
+      Patch test: a pressure-free 2D gas disc (radius 0.1 m, 1,264 particles) in rigid
+      rotation, omega 10 rad/s, with the artificial viscosity on: no force may act, so
+      every particle coasts, v = omega z x (x - v t), and the angular momentum stays put.
+      Full 1,000 steps (omega t = 1 rad), quick 300.
+    config: configs/rigid_rotation_2d.yaml
+    snapshot: "*_001000.csv"
+    compare: validation/rigid_rotation/compare_rigid_rotation.py
+    args: ["{out}/rigid_rotation_2d_000000.csv", "{csv}", "--t", "0.1", "--omega", "10",
+           "--max-rel-error", "1e-10", "--json", "{json}", "--plot", "{plot}",
+           "--case", "rigid_rotation"]
+    tolerance: >-
+      Exact: a rigid rotation has no strain and its pairs recede, so no pair force acts and
+      only round-off remains (1,000 steps x 1e-16); 1e-10 of omega R and of L.
+    env: {OMP_NUM_THREADS: "1"}
+    quick:
+      snapshot: "*_000300.csv"
+      set: ["time.steps=300", "output.writers.0.every=300"]
+      args: ["{out}/rigid_rotation_2d_000000.csv", "{csv}", "--t", "0.03", "--omega", "10",
+             "--max-rel-error", "1e-10", "--json", "{json}", "--plot", "{plot}",
+             "--case", "rigid_rotation"]
+
+  - name: rigid_rotation_viscous
+    description: >
+      The rigid-rotation patch test with a viscous gas (1e-3 Pa s) and the Newtonian viscous
+      stress term: a rigid rotation has no strain, so the stress must vanish.
+    config: configs/rigid_rotation_2d.yaml
+    set: ["materials.gas.viscosity=1.0e-3"]
+    snapshot: "*_001000.csv"
+    compare: validation/rigid_rotation/compare_rigid_rotation.py
+    args: ["{out}/rigid_rotation_2d_000000.csv", "{csv}", "--t", "0.1", "--omega", "10",
+           "--max-rel-error", "1e-10", "--json", "{json}", "--plot", "{plot}",
+           "--case", "rigid_rotation_viscous"]
+    tolerance: >-
+      Exact, as rigid_rotation: the strain rate of a rigid rotation is zero, so a Newtonian
+      stress exerts no force (1e-10: round-off).
+    expected: fail
+    known_issue: >-
+      The SPH strain rate of a rotation is not zero where the free rim truncates the kernel,
+      so the stress term spins the rim down: the velocity error is 5.1e-2 of omega R at the
+      rim after 1 rad (2e-5 at half the radius) and L falls by 1.6e-4. A free-surface
+      correction of the velocity gradient (as the Bonet-Lok correction the solid stress
+      term offers) is needed.
+    env: {OMP_NUM_THREADS: "1"}
+    quick: false

@@ -13,7 +13,7 @@ add_test(NAME validation_thermal_shock_selftest
          COMMAND ${ARMANDO_VALIDATION_PYTHON} ${_val}/thermal_shock/test_compare_thermal_shock.py)
 # The comparisons of the Hugoniot, tank and patch-test cases: exact data pass, wrong data
 # fail (validation/<case>/test_compare_<case>.py).
-foreach(_case hugoniot free_fall lattice_rest hydrostatic)
+foreach(_case hugoniot free_fall lattice_rest hydrostatic rigid_rotation)
   add_test(NAME validation_${_case}_selftest
            COMMAND ${ARMANDO_VALIDATION_PYTHON} ${_val}/${_case}/test_compare_${_case}.py)
 endforeach()

@@ -40,3 +40,10 @@ def write(path, case, script, input_path, parameters, metrics, checks, plots):
         fh.write("\n")
     os.replace(tmp, path)
     return doc
+
+
+def add_output_args(parser, case, plot_help="write a PNG"):
+    """The options every comparison takes: --plot, --json and --case."""
+    parser.add_argument("--plot", help=plot_help)
+    parser.add_argument("--json", help="write the metrics as JSON")
+    parser.add_argument("--case", default=case, help="case name recorded in the JSON")

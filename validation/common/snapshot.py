@@ -44,11 +44,13 @@ def require(snap, path, *cols):
         raise SnapshotError("%s lacks column(s) %s; has %s" % (path, ", ".join(missing), ", ".join(snap)))
 
 
-def write_csv(path, columns):
-    """Write {name: array} in armando's layout (used by the self-tests)."""
+def write_csv(path, columns, exact=False):
+    """Write {name: array} in armando's layout (used by the self-tests); exact: every
+    double to the last bit (as armando writes them), for tests of round-off bounds."""
     names = list(columns)
     n = len(columns[names[0]])
+    fmt = "%.17g" if exact else "%.10g"
     with open(path, "w", newline="") as fh:
         fh.write(",".join(names) + "\n")
         for i in range(n):
-            fh.write(",".join("%.10g" % columns[k][i] for k in names) + "\n")
+            fh.write(",".join(fmt % columns[k][i] for k in names) + "\n")

@@ -30,9 +30,7 @@ def parse_args(argv):
     ap.add_argument("--g", type=float, nargs="+", default=[0.0, -9.81], help="acceleration vector (default 0 -9.81)")
     ap.add_argument("--max-rel-error", type=float, default=1e-10,
                     help="tolerance on both relative errors (default 1e-10: round-off of the sums)")
-    ap.add_argument("--plot", help="write a PNG (initial and final cloud, error histogram)")
-    ap.add_argument("--json", help="write the metrics as JSON")
-    ap.add_argument("--case", default="free_fall", help="case name recorded in the JSON")
+    mx.add_output_args(ap, "free_fall", "write a PNG (initial and final cloud, error histogram)")
     return ap.parse_args(argv)
 
 

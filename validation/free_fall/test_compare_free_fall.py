@@ -12,12 +12,7 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.dirname(HERE))
-
-def write_csv(path, cols):
-    """armando's layout with exact doubles (the shared writer's 10 digits would hide round-off)."""
-    np.savetxt(path, np.column_stack(list(cols.values())), fmt="%.17g", delimiter=",",
-               header=",".join(cols), comments="")
-
+from common.snapshot import write_csv  # noqa: E402
 
 SCRIPT = os.path.join(HERE, "compare_free_fall.py")
 T, DT, G = 0.2, 2.5e-4, 9.81
@@ -29,7 +24,7 @@ def write(path, t, t_v, nudge=0.0):
     y[7] += nudge
     order = np.random.default_rng(1).permutation(len(x))   # the file order is not the lattice order
     write_csv(path, {"x": x[order], "y": y[order], "vx": np.zeros(len(x)),
-                     "vy": np.full(len(x), -G * t_v), "rho": np.ones(len(x))})
+                     "vy": np.full(len(x), -G * t_v), "rho": np.ones(len(x))}, exact=True)
 
 
 class CompareFreeFall(unittest.TestCase):

@@ -40,9 +40,7 @@ def parse_args(argv):
     ap.add_argument("--max-p-error", type=float, default=0.02, help="tolerance on p1 (relative, default 0.02)")
     ap.add_argument("--max-compression-error", type=float, default=0.02,
                     help="tolerance on |rho1,run - rho1|/(rho1 - rho0) (default 0.02)")
-    ap.add_argument("--plot", help="write a PNG (rho, p, v profiles against the exact jump)")
-    ap.add_argument("--json", help="write the metrics as JSON")
-    ap.add_argument("--case", default="hugoniot", help="case name recorded in the JSON")
+    mx.add_output_args(ap, "hugoniot", "write a PNG (rho, p, v profiles against the exact jump)")
     return ap.parse_args(argv)
 
 

@@ -41,9 +41,7 @@ def parse_args(argv):
                     help="tolerance on rms (p - p_hyd)/(rho0 g H) (default 0.01)")
     ap.add_argument("--max-rel-error", type=float, default=0.02,
                     help="tolerance on max |p - p_hyd|/p_hyd in the interior (default 0.02)")
-    ap.add_argument("--plot", help="write a PNG (p against depth)")
-    ap.add_argument("--json", help="write the metrics as JSON")
-    ap.add_argument("--case", default="hydrostatic_tank", help="case name recorded in the JSON")
+    mx.add_output_args(ap, "hydrostatic_tank", "write a PNG (p against depth)")
     return ap.parse_args(argv)
 
 

@@ -28,9 +28,7 @@ def parse_args(argv):
     ap.add_argument("--c0", type=float, required=True, help="sound speed (velocity scale)")
     ap.add_argument("--max-rel-error", type=float, default=1e-10,
                     help="tolerance on each metric (default 1e-10: round-off of the pair sums)")
-    ap.add_argument("--plot", help="write a PNG (|v| and density change over the lattice)")
-    ap.add_argument("--json", help="write the metrics as JSON")
-    ap.add_argument("--case", default="lattice_rest", help="case name recorded in the JSON")
+    mx.add_output_args(ap, "lattice_rest", "write a PNG (|v| and density change over the lattice)")
     return ap.parse_args(argv)
 
 

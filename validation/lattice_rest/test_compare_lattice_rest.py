@@ -12,12 +12,7 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.dirname(HERE))
-
-def write_csv(path, cols):
-    """armando's layout with exact doubles (the shared writer's 10 digits would hide round-off)."""
-    np.savetxt(path, np.column_stack(list(cols.values())), fmt="%.17g", delimiter=",",
-               header=",".join(cols), comments="")
-
+from common.snapshot import write_csv  # noqa: E402
 
 SCRIPT = os.path.join(HERE, "compare_lattice_rest.py")
 DX, C0 = 0.005, 0.748
@@ -34,7 +29,7 @@ def write(path, seed, v=0.0, drho=0.0, de=0.0):
     rho[23] += drho
     e[31] += de
     o = rng.permutation(n)
-    write_csv(path, {"x": x[o], "y": y[o], "vx": vx[o], "vy": np.zeros(n), "rho": rho[o], "e": e[o]})
+    write_csv(path, {"x": x[o], "y": y[o], "vx": vx[o], "vy": np.zeros(n), "rho": rho[o], "e": e[o]}, exact=True)
 
 
 class CompareLatticeRest(unittest.TestCase):
