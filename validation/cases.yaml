@@ -273,8 +273,8 @@ cases:
     expected: fail
     known_issue: >-
       At dx = 0.01 (R/dx = 32) the binned peak is 4.51 (75 % of 6; 25 % low): the shell
-      (6 rho0 to 3 rho0 within 0.055 R) is 1.6 kernel supports wide. Not reached at this
-      resolution (validation/README.md, sedov2d_peak).
+      (6 rho0 to 3 rho0 within 0.055 R) is 1.6 kernel supports wide. The deficit falls as
+      dx^0.53 (3.85 at dx 0.02): about dx 0.0025 would reach 5.1 (validation/README.md).
     quick: false
 
   - name: hugoniot_mercury
