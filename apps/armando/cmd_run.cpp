@@ -149,6 +149,8 @@ int cmd_run(int argc, char** argv) {
                    c.dim == 3   ? ""
                    : c.dim == 2 ? " per m of depth"
                                 : " per m^2 of section");
+    if (s.failed_particles >= 0)
+      spdlog::info("failed particles (damage 1): {} of {}", s.failed_particles, s.particles);
     check_run_log();
     if (!summary.empty()) write_file_atomic(summary, s.to_json());
     std::printf("output written to %s\n", sim.output_dir().string().c_str());

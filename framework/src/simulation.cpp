@@ -693,6 +693,7 @@ RunSummary Simulation::run() {
   s.final_time = time_;
   s.source_energy = source_energy_;
   s.heating_sources = heating_sources_;
+  if (has_strength_) s.failed_particles = static_cast<long>(failed_particles(ps_));
   s.phases = phases_;
   if (g_stop)
     throw RunError("stopped by signal at step " + std::to_string(step_) +
@@ -717,8 +718,9 @@ std::string RunSummary::to_json() const {
     << "  \"pairs_per_s\": " << pairs_per_s << ",\n"
     << "  \"peak_rss_bytes\": " << peak_rss_bytes << ",\n"
     << "  \"final_time\": " << final_time << ",\n"
-    << "  \"source_energy_J\": " << source_energy << ",\n"
-    << "  \"phases\": {\"neighbours\": " << phases.neighbours << ", \"density\": " << phases.density
+    << "  \"source_energy_J\": " << source_energy << ",\n";
+  if (failed_particles >= 0) o << "  \"failed_particles\": " << failed_particles << ",\n";
+  o << "  \"phases\": {\"neighbours\": " << phases.neighbours << ", \"density\": " << phases.density
     << ", \"eos\": " << phases.eos << ", \"forces\": " << phases.forces
     << ", \"integration\": " << phases.integration << ", \"boundaries\": " << phases.boundaries
     << ", \"sources\": " << phases.sources << ", \"output\": " << phases.output << "}\n"

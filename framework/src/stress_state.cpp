@@ -45,6 +45,15 @@ void add_stress_fields(ParticleSet& ps, int dim) {
     ps.add_field(stress_field_names[k], 1, "Pa", true, true).evolved = true;
   ps.add_field("plastic_strain", 1, "", true, true);
   ps.add_field("plastic_work", 1, "J/kg", true, true);
+  ps.add_field("damage", 1, "", true, true);
+}
+
+std::size_t failed_particles(const ParticleSet& ps) {
+  if (!ps.has_field("damage")) return 0;
+  const auto& d = ps.field("damage").data;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < ps.n_real; ++i) n += d[i] >= 1.0 ? 1 : 0;
+  return n;
 }
 
 void return_to_yield(ParticleSet& ps, const std::vector<MaterialChoice>& materials,
@@ -59,6 +68,8 @@ void return_to_yield(ParticleSet& ps, const std::vector<MaterialChoice>& materia
     a.s[k] = ps.field(stress_field_names[k]).data.data();
   a.plastic_strain = ps.field("plastic_strain").data.data();
   a.plastic_work = ps.field("plastic_work").data.data();
+  a.damage = ps.field("damage").data.data();
+  a.p = ps.p.data();
   a.rho = ps.rho.data();
   a.e = ps.e.data();
   a.temperature = temperature ? ps.field("temperature").data.data() : nullptr;
@@ -73,7 +84,7 @@ void return_to_yield(ParticleSet& ps, const std::vector<MaterialChoice>& materia
     const std::size_t chunk = 4096;
     const std::size_t nchunks = (idx.size() + chunk - 1) / chunk;
     ParallelErrors errors;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (nchunks > 1)
     for (std::size_t k = 0; k < nchunks; ++k)
       errors.capture(k, [&] {
         const std::size_t b = k * chunk, e = std::min(idx.size(), b + chunk);

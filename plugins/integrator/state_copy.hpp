@@ -70,7 +70,9 @@ inline void advance_fields(ParticleSet& ps, const std::map<std::string, std::vec
     const auto it = from.find(name);
     const double* q0 = it == from.end() ? fl.data.data() : it->second.data();
     double* q = fl.data.data();
-#pragma omp parallel for schedule(static)
+    // An axpy: threads pay only for large sets (a team per field and step costs more than
+    // the loop on a small one).
+#pragma omp parallel for schedule(static) if (m > 65536)
     for (std::size_t k = 0; k < m; ++k) q[k] = q0[k] + f * r[k];
   }
 }

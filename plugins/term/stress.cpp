@@ -22,8 +22,11 @@
 // Artificial stress (Monaghan 2000; Gray, Monaghan & Swift 2001), against the tensile
 // instability: in the principal frame of sigma_i, R'^aa = -eps_as sigma'^aa/rho_i^2 where
 // sigma'^aa > 0 (tension), else 0; rotated back to R_i, it adds f_ij^n (R_i + R_j) to T_ij,
-// f_ij = W(r_ij)/W(dp_i), dp_i the particle spacing (m_i/rho_i)^(1/dim). It enters the
+// f_ij = W(r_ij)/W(dp), dp the particle spacing (m/rho)^(1/dim) (W(dp) of the pair: the mean
+// of W(dp_i, h_i) and W(dp_j, h_j), symmetric in i, j). It enters the
 // energy equation with T_ij (total energy stays conserved).
+//
+// Damage D (strength.hpp; tensile failure) scales S and a negative pressure by 1 - D.
 //
 // Time step: the longitudinal wave c_L^2 = c^2 + 4 G/(3 rho) is faster than the bulk sound
 // speed the CFL rule reads, so the term limits dt to courant h/(c_L + |v|).
@@ -93,9 +96,12 @@ class StressTerm final : public Term {
       for (std::size_t k = 0; k < ctx.strength->size() && k < g_.size(); ++k)
         if ((*ctx.strength)[k]) g_[k] = (*ctx.strength)[k]->shear_modulus();
     const double* s[6] = {};
-    if (solids_)
+    const double* damage = nullptr;
+    if (solids_) {
       for (int k = 0; k < stress_components(ps.dim); ++k)
         s[k] = ps.field(stress_field_names[k]).data.data();
+      damage = ps.field("damage").data.data();
+    }
     factor_.resize(6 * n);
     inv_rho_.resize(n);
     const bool as = eps_as_ > 0;
@@ -106,9 +112,12 @@ class StressTerm final : public Term {
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
       errors.capture(i, [&] {
+        // Damage D removes the shear and the tension a particle carries.
+        const double intact = damage ? 1.0 - damage[i] : 1.0;
+        const double p = ps.p[i] < 0 ? intact * ps.p[i] : ps.p[i];
         double sig[6];
-        for (int k = 0; k < 6; ++k) sig[k] = s[k] ? s[k][i] : 0.0;
-        for (int k = 0; k < 3; ++k) sig[k] -= ps.p[i];
+        for (int k = 0; k < 6; ++k) sig[k] = s[k] ? intact * s[k][i] : 0.0;
+        for (int k = 0; k < 3; ++k) sig[k] -= p;
         const double rho = ps.rho[i];
         const double f = squares_ ? 1.0 / (rho * rho) : 1.0;
         for (int k = 0; k < 6; ++k) factor_[6 * i + static_cast<std::size_t>(k)] = f * sig[k];
@@ -225,7 +234,7 @@ class StressTerm final : public Term {
     const ParticleSet& ps = ctx.ps;
     double a[3][3], lambda[3], q[3][3];
     for (int k = 0; k < 6; ++k) a[sym_a[k]][sym_b[k]] = a[sym_b[k]][sym_a[k]] = sig[k];
-    terms::symmetric_eigen(a, lambda, q);
+    symmetric_eigen(a, lambda, q);
     const double rho2 = ps.rho[i] * ps.rho[i];
     double rp[3];
     for (int k = 0; k < 3; ++k) rp[k] = lambda[k] > 0 ? -eps_as_ * lambda[k] / rho2 : 0.0;
@@ -248,7 +257,7 @@ class StressTerm final : public Term {
     const double* fac = factor_.data();
     const double* fi = &fac[6 * i];
     const double qi = inv_rho_[i];
-    const double inv_wref = Artificial && w_ref_[i] > 0 ? 1.0 / w_ref_[i] : 0.0;
+    const double* wref = w_ref_.data();
     const double* ri = Artificial ? &art_[6 * i] : nullptr;
     const auto s = pair_sums<4>(b.n, [&](std::size_t k, double(&t)[4]) {
       const Index j = b.j[k];
@@ -258,7 +267,8 @@ class StressTerm final : public Term {
       for (int c = 0; c < 6; ++c) T[c] = scale * (fi[c] + fj[c]);
       if constexpr (Artificial) {
         const double* rj = &art_[6 * static_cast<std::size_t>(j)];
-        const double fr = std::pow(b.w[k] * inv_wref, n_as_) * f.m[j];
+        // W(dp) of the pair: the mean of both particles', so that f_ij = f_ji.
+        const double fr = std::pow(2.0 * b.w[k] / (wref[i] + wref[j]), n_as_) * f.m[j];
         for (int c = 0; c < 6; ++c) T[c] += fr * (ri[c] + rj[c]);
       }
       const double gx = b.gx[k], gy = b.gy[k], gz = b.gz[k];

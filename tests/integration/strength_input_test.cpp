@@ -107,3 +107,46 @@ TEST(StrengthInput, RestartFromACheckpointContinuesBitForBit) {
   // The pulse (2e4 J/kg: about 2 GPa of thermal pressure) yields the steel.
   EXPECT_NE(a.find("plastic"), std::string::npos);
 }
+
+// Two halves of a steel bar pulled apart at 2 x 5 m/s: the tension at the middle,
+// rho c_L v = 7850 * 5.9e3 * 5 = 2.3e8 Pa, breaks a 1e8 Pa tensile strength and not a 5e8 one;
+// the run summary counts the failed particles.
+long failed_after_pull(const std::string& name, const std::string& strength) {
+  const fs::path d = fresh_scratch("armando_strength_input", name);
+  const std::string text = R"(name: pull
+dimension: 1
+density: continuity
+time: {dt: 5.0e-9, steps: 100}
+materials:
+  steel:
+    eos: polynomial
+    rho0: 7850
+    a1: 160.0e9
+    strength: )" + strength +
+                           R"(
+particles:
+  - {shape: box, min: [-0.005], max: [0.0], dx: 1.0e-4, h_factor: 1.4, material: steel, v: [-5.0]}
+  - {shape: box, min: [0.0], max: [0.005], dx: 1.0e-4, h_factor: 1.4, material: steel, v: [5.0]}
+terms: [{type: stress}]
+output:
+  checkpoint: false
+  writers: [{type: csv, every: 100}]
+)";
+  const fs::path c = write_text(d / "case.yaml", text);
+  const auto r = run_command(armando_exe() + " run " + c.string() + " --quiet --output " +
+                             (d / "out").string() + " --summary-json " + (d / "s.json").string());
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const std::string j = read_text(d / "s.json");
+  const auto at = j.find("\"failed_particles\": ");
+  EXPECT_NE(at, std::string::npos) << j;
+  if (at == std::string::npos) return -1;
+  return std::stol(j.substr(at + 20));
+}
+
+TEST(StrengthFailure, TensionBeyondTheStrengthFailsAndIsCounted) {
+  EXPECT_GT(
+      failed_after_pull("weak", "{type: elastic, shear_modulus: 80e9, tensile_strength: 1e8}"), 0);
+  EXPECT_EQ(
+      failed_after_pull("strong", "{type: elastic, shear_modulus: 80e9, tensile_strength: 5e8}"),
+      0);
+}

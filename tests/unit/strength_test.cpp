@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <numbers>
+#include <random>
+#include <string>
 #include <vector>
 
 #include "armando/stress_state.hpp"
@@ -22,12 +24,14 @@ using testing::make_model;
 // One particle's stress state, the arrays a strength model works on.
 struct OneParticle {
   double s[6] = {};
-  double eps = 0, work = 0, rho = 8960, e = 0, temperature = 293.15, rate = 0;
+  double eps = 0, work = 0, rho = 8960, e = 0, temperature = 293.15, rate = 0, damage = 0, p = 0;
   StressArrays arrays(double dt = 1e-8) {
     StressArrays a;
     for (int k = 0; k < 6; ++k) a.s[k] = &s[k];
     a.plastic_strain = &eps;
     a.plastic_work = &work;
+    a.damage = &damage;
+    a.p = &p;
     a.rho = &rho;
     a.e = &e;
     a.temperature = &temperature;
@@ -145,6 +149,53 @@ TEST(JohnsonCook, MeltedMaterialCarriesNoShear) {
   EXPECT_NEAR(p.eps, 1e8 / (3 * 46e9), 1e-12);
 }
 
+TEST(TensileFailure, PrincipalStressNotComponentsDecides) {
+  // Pure shear tau = 150 MPa: every normal component is 0, the principal stresses +-150 MPa.
+  const auto weak =
+      make_model<Strength>("elastic", "{shear_modulus: 5e9, tensile_strength: 1e8}", 2);
+  const auto strong =
+      make_model<Strength>("elastic", "{shear_modulus: 5e9, tensile_strength: 2e8}", 2);
+  OneParticle p;
+  p.s[3] = 1.5e8;
+  p.ret(*strong);
+  EXPECT_EQ(p.damage, 0.0);
+  EXPECT_EQ(p.s[3], 1.5e8);
+  p.ret(*weak);
+  EXPECT_EQ(p.damage, 1.0);
+  EXPECT_EQ(p.s[3], 0.0);
+  // Failed stays failed, and carries no shear.
+  p.s[3] = 1e6;
+  p.ret(*strong);
+  EXPECT_EQ(p.damage, 1.0);
+  EXPECT_EQ(p.s[3], 0.0);
+}
+
+TEST(TensileFailure, PressureAndDeviatorAddUp) {
+  // sigma_xx = S_xx - p: 60 + 30 = 90 MPa holds, 60 + 50 = 110 MPa > 100 MPa fails,
+  // although each part is below the strength.
+  const auto m = make_model<Strength>(
+      "von_mises", "{shear_modulus: 5e9, yield_stress: 1e9, tensile_strength: 1e8}", 3);
+  OneParticle p;
+  p.s[0] = 0.6e8, p.s[1] = -0.3e8, p.s[2] = -0.3e8;
+  p.p = -0.3e8;
+  p.ret(*m);
+  EXPECT_EQ(p.damage, 0.0);
+  p.p = -0.5e8;
+  p.ret(*m);
+  EXPECT_EQ(p.damage, 1.0);
+}
+
+TEST(TensileFailure, SpallPressure) {
+  const auto m = make_model<Strength>("elastic", "{shear_modulus: 5e9, spall_pressure: 1e8}", 1);
+  OneParticle p;
+  p.p = -0.99e8;
+  p.ret(*m);
+  EXPECT_EQ(p.damage, 0.0);
+  p.p = -1.01e8;
+  p.ret(*m);
+  EXPECT_EQ(p.damage, 1.0);
+}
+
 // The stress term on a lattice: velocity gradient prepass and Jaumann rate.
 struct Solid {
   ParticleSet ps;
@@ -179,6 +230,73 @@ struct Solid {
   }
   double& S(int k, std::size_t i) { return ps.field(stress_field_names[k]).data[i]; }
 };
+
+// Momentum and total energy of the stress term, pair by pair: on a random cloud with random
+// deviators, sum m a = 0 and sum m (v . a + de/dt) = 0 to rounding, for both forms, with and
+// without artificial stress (tension in the random states switches it on).
+TEST(StressTerm, ConservesMomentumAndEnergy) {
+  for (const char* yaml :
+       {"{form: squares}", "{form: product}", "{form: squares, artificial_stress: 0.3}",
+        "{form: product, artificial_stress: 0.3}"})
+    for (int dim = 1; dim <= 3; ++dim) {
+      testing::CloudRanges ranges;
+      ranges.p[0] = -2e5;  // tension too
+      ParticleSet ps = testing::random_cloud(dim, 60, 7u + static_cast<unsigned>(dim), ranges);
+      add_stress_fields(ps, dim);
+      std::mt19937_64 gen(11);
+      std::uniform_real_distribution<double> u(-1e5, 1e5);
+      for (std::size_t i = 0; i < ps.n_real; ++i) {
+        for (int k = 0; k < stress_components(dim); ++k)
+          ps.field(stress_field_names[k]).data[i] = u(gen);
+        // traceless: S_zz = -(S_xx + S_yy)
+        ps.field("S_zz").data[i] = -(ps.field("S_xx").data[i] + ps.field("S_yy").data[i]);
+      }
+      const KernelTable kt{CubicSplineKernel(dim)};
+      const auto blocks = all_pairs_blocks(ps, kt);
+      const auto elastic = make_model<Strength>("elastic", "{shear_modulus: 1e9}", dim);
+      const std::vector<const Strength*> strength{elastic.get()};
+      const std::vector<const Eos*> eos{nullptr};
+      const auto term = make_model<Term>("stress", yaml, dim);
+      StepContext ctx{ps, kt, eos, dim, 0.0, 0.0, 0};
+      ctx.strength = &strength;
+      term->begin(ctx);
+      double mom[3] = {0, 0, 0}, energy = 0, scale = 0;
+      for (std::size_t i = 0; i < ps.n_real; ++i) {
+        ParticleRates r;
+        term->accumulate(i, blocks[i], ctx, r);
+        for (int d = 0; d < 3; ++d) {
+          mom[d] += ps.m[i] * r.a[d];
+          energy += ps.m[i] * ps.v[d][i] * r.a[d];
+          scale += std::abs(ps.m[i] * r.a[d]) * (1 + std::abs(ps.v[d][i]));
+        }
+        energy += ps.m[i] * r.dedt;
+      }
+      ASSERT_GT(scale, 0.0);
+      for (int d = 0; d < 3; ++d) EXPECT_NEAR(mom[d], 0.0, 1e-12 * scale) << yaml << " " << dim;
+      EXPECT_NEAR(energy, 0.0, 1e-12 * scale) << yaml << " " << dim;
+    }
+}
+
+TEST(StressTerm, WithoutStressItIsThePressureTerm) {
+  ParticleSet ps = testing::random_cloud(2, 40, 3u);
+  const KernelTable kt{CubicSplineKernel(2)};
+  const auto blocks = all_pairs_blocks(ps, kt);
+  const std::vector<const Eos*> eos{nullptr};
+  for (const char* form : {"squares", "product"}) {
+    const auto stress = make_model<Term>("stress", std::string("{form: ") + form + "}", 2);
+    const auto pressure = make_model<Term>("pressure", std::string("{form: ") + form + "}", 2);
+    StepContext ctx{ps, kt, eos, 2, 0.0, 0.0, 0};
+    stress->begin(ctx);
+    pressure->begin(ctx);
+    for (std::size_t i = 0; i < ps.n_real; ++i) {
+      ParticleRates a, b;
+      stress->accumulate(i, blocks[i], ctx, a);
+      pressure->accumulate(i, blocks[i], ctx, b);
+      for (int d = 0; d < 3; ++d) EXPECT_NEAR(a.a[d], b.a[d], 1e-12 * (1 + std::abs(b.a[d])));
+      EXPECT_NEAR(a.dedt, b.dedt, 1e-12 * (1 + std::abs(b.dedt)));
+    }
+  }
+}
 
 TEST(StressRate, SimpleShearGivesGTimesTheShearRate) {
   Solid s(2, 9, "{velocity_gradient: bonet_lok}");

@@ -44,6 +44,9 @@ struct RunSummary {
   // included), and how many sources add heating power.
   double source_energy = 0;
   std::size_t heating_sources = 0;
+  // Solids: particles whose damage reached 1 (tensile failure); -1 when no material has
+  // strength.
+  long failed_particles = -1;
   PhaseTimes phases;
   std::string to_json() const;
 };

@@ -24,6 +24,8 @@ struct StressArrays {
   double* s[6] = {};
   double* plastic_strain = nullptr;  // equivalent plastic strain [-]
   double* plastic_work = nullptr;    // plastic work per unit mass [J/kg]
+  double* damage = nullptr;          // 0 intact .. 1 failed: carries no tension, no shear
+  const double* p = nullptr;         // pressure of the last evaluation [Pa]
   const double* rho = nullptr;
   const double* e = nullptr;
   const double* temperature = nullptr;  // [K]; null unless the model needs_temperature()

@@ -19,8 +19,10 @@ bool has_strength(const std::vector<MaterialChoice>& materials);
 // that evolves the stress (InputError at the model's place in the case otherwise).
 std::vector<std::shared_ptr<Strength>> build_strength(
     const Case& c, const Registry& reg, const std::vector<std::shared_ptr<Term>>& terms);
-// S_xx ... (evolved, checkpointed, written), plastic_strain and plastic_work.
+// S_xx ... (evolved, checkpointed, written), plastic_strain, plastic_work and damage.
 void add_stress_fields(ParticleSet& ps, int dim);
+// Real particles whose damage has reached 1 (0 without a damage field).
+std::size_t failed_particles(const ParticleSet& ps);
 // Every real particle of a material with a strength model, per material and per chunk.
 // strain_rate: the last evaluation's equivalent strain rate (may be empty).
 void return_to_yield(ParticleSet& ps, const std::vector<MaterialChoice>& materials,

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-namespace armando::terms {
+namespace armando {
 
 // a: symmetric (only read), on return lambda holds the eigenvalues and q's columns the
 // eigenvectors: a = q diag(lambda) q^T.
@@ -46,4 +46,4 @@ inline void symmetric_eigen(const double (&a)[3][3], double (&lambda)[3], double
   for (int i = 0; i < 3; ++i) lambda[i] = m[i][i];
 }
 
-}  // namespace armando::terms
+}  // namespace armando
