@@ -7,7 +7,8 @@
 # c_L = sqrt((K + 4G/3)/rho) = 2.65 km/s, not the bulk 1.87 km/s a fluid model carries, and
 # the hot core, held by the cold ring around it, leaves a tensile hoop stress S_theta - p
 # at the rim. The rim is free here (the report shrink-fits the block in a rigid pipe).
-# Material: docs/solids.md (graphite: PUFF + elastic with a tensile limit). SI units.
+# Material: docs/solids.md (graphite: PUFF + elastic with a tensile limit). Compared by
+# validation/graphite_disc/compare_graphite_disc.py (validation/cases.yaml). SI units.
 name: graphite_disc_heated_2d
 dimension: 2
 kernel: cubic_spline
@@ -16,8 +17,8 @@ density: continuity
 smoothing: constant
 integrator: leapfrog
 time:
-  dt: 0.0            # the CFL rule, the stress term's elastic-wave limit included
-  end_time: 2.0e-5   # 20 us, the report's wave-propagation time
+  dt: 7.0e-8         # CFL (the stress term's elastic-wave limit): 0.3 h/c_L = 7.37e-8 s
+  steps: 286         # 20 us, the report's wave-propagation time; snapshots at 3.5, 7, ... us
 materials:
   graphite:
     eos: puff

@@ -443,3 +443,24 @@ cases:
       term offers) is needed.
     env: {OMP_NUM_THREADS: "1"}
     quick: false
+  - name: graphite_disc_heated_2d
+    description: >
+      Beam-heated isotropic graphite disc (issue 17): a 2D plane-strain elastic disc, radius
+      3 cm (11,304 particles), heated instantly by +100 K in a Gaussian core (sigma 3 mm).
+      The compression runs outwards at the longitudinal speed c_L = 2645 m/s (a fluid: the
+      bulk 1870 m/s); the rim hoop stress is recorded beside the quasi-static thermoelastic
+      value (Timoshenko & Goodier sec. 150).
+    config: configs/graphite_disc_heated_2d.yaml
+    snapshot: "*_000286.csv"
+    compare: validation/graphite_disc/compare_graphite_disc.py
+    args: ["{out}/graphite_disc_heated_2d_000050.csv", "{out}/graphite_disc_heated_2d_000100.csv",
+           "{out}/graphite_disc_heated_2d_000150.csv", "{out}/graphite_disc_heated_2d_000200.csv",
+           "{out}/graphite_disc_heated_2d_000250.csv", "{csv}", "--t", "3.5e-6", "--t2", "7e-6",
+           "--json", "{json}", "--plot", "{plot}", "--case", "graphite_disc_heated_2d"]
+    tolerance: >-
+      5 % on the speed of the radial-velocity peak between 3.5 and 7 us: the peak of a
+      diverging cylindrical pulse is not a fixed point of its shape (its position shifts by
+      a fraction of the pulse width, 3 mm, over the 9 mm travelled), and the bins are 1 dx
+      wide; a fluid model would be 29 % slow. The hoop stress of the undamped disc rings
+      about the quasi-static value, so it is recorded, not checked.
+    quick: false                    # 286 steps of 11,304 particles: the full suite only
