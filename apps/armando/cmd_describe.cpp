@@ -101,6 +101,10 @@ int cmd_describe(int argc, char** argv) {
             "--markdown`; do not edit by hand.\n\n## Case sections\n\n");
       show("time", "time stepping (case key time:)", time_parameters());
       show("output", "output folder and checkpoints (case key output:)", output_parameters());
+      show("output.statistics", "statistics.csv during the run (docs/diagnostics.md)",
+           statistics_parameters());
+      show("output.probes[]", "one probe, probe_<name>.csv during the run (docs/diagnostics.md)",
+           probe_parameters());
       show("particles[]", "one particle region (case key particles:, a list)", region_parameters());
       show("materials.<name>", "framework keys of a material, beside eos: and its parameters",
            material_parameters());

@@ -14,4 +14,5 @@ int cmd_import_legacy(int argc, char** argv);
 int cmd_export_legacy(int argc, char** argv);
 int cmd_inspect(int argc, char** argv);
 int cmd_validate(int argc, char** argv);
+int cmd_probe(int argc, char** argv);
 }  // namespace armando::app

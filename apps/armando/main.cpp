@@ -24,6 +24,7 @@ void usage(std::FILE* f) {
                "  export-legacy CASE.yaml -o DIR write a case as an old case folder\n"
                "  inspect fluka FILE  header, geometry, extremes and values of a USRBIN file\n"
                "  validate [CASE...]  run the validation suite, write its report (--quick)\n"
+               "  probe SNAPSHOT --at X,Y[,Z]   field values at points of hdf5 snapshots\n"
                "\n"
                "  --version           print the version\n"
                "exit codes: 0 ok, 1 run failed, 2 bad input\n");
@@ -59,14 +60,15 @@ int main(int argc, char** argv) {
                       {"import-legacy", cmd_import_legacy},
                       {"export-legacy", cmd_export_legacy},
                       {"inspect", cmd_inspect},
-                      {"validate", cmd_validate}};
+                      {"validate", cmd_validate},
+                      {"probe", cmd_probe}};
   for (const auto& s : subs)
     if (cmd == s.name) return s.fn(argc - 1, argv + 1);
   std::string msg = "unknown command '" + cmd + "'";
   if (cmd == "-r" || cmd.rfind("--", 0) == 0) msg = "options come after the command";
   std::fprintf(stderr,
                "armando: error: %s; commands: run, check, plugins, describe, eos, spray, "
-               "import-legacy, export-legacy, inspect, validate\n",
+               "import-legacy, export-legacy, inspect, validate, probe\n",
                msg.c_str());
   return exit_bad_input;
 }

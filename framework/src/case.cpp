@@ -295,7 +295,9 @@ void fill_case(Case& c, Registry& reg) {
                                           "particles[" + std::to_string(i) + "]"));
 
   const YAML::Node out = root["output"];
-  c.output = Params::from_yaml(out, output_parameters(), c.file.string(), "output", {"writers"});
+  c.output = Params::from_yaml(out, output_parameters(), c.file.string(), "output",
+                               {"writers", "statistics", "probes"});
+  c.diagnostics = read_diagnostics(out, c.file.string(), c.dim);
   check_file_name(c.output.string("log_file"), out ? out["log_file"] : out, c.file,
                   "output.log_file");
   if (out && out["writers"]) {

@@ -20,12 +20,14 @@
 #include "armando/io/snapshot_restart.hpp"
 #include "armando/pair_sum.hpp"
 #include "armando/parallel_errors.hpp"
+#include "armando/progress_line.hpp"
 #include "armando/run_log.hpp"
 #include "armando/setup.hpp"
 #include "armando/setup_estimate.hpp"
 #include "armando/stress_state.hpp"
 #include "armando/temperature.hpp"
 #include "restart_check.hpp"
+#include "run_diagnostics.hpp"
 
 namespace armando {
 
@@ -51,6 +53,7 @@ struct alignas(64) Scratch {
   NeighbourScratch query;
   NeighbourBlock block;
   double pairs = 0;  // neighbour pairs visited (whole numbers: the sum is exact)
+  std::size_t fewest = SIZE_MAX, most = 0;  // neighbours of one particle
 };
 
 // Visit particles [0, n) in parallel, each with its whole neighbour block. Dynamic chunks
@@ -208,6 +211,9 @@ Simulation::Simulation(const Case& c, Registry& reg, const RunOptions& opt) : ca
       rates_.a[k] = restored_rates_[a];
   }
   restored_rates_.clear();
+  if (c.diagnostics.any())
+    diagnostics_ = std::make_unique<RunDiagnostics>(c.diagnostics, out_dir_,
+                                                    folder_->continues() ? step_ : -1);
 }
 
 Simulation::~Simulation() = default;
@@ -299,10 +305,16 @@ void Simulation::evaluate(double t, double dt) {
   // Pass 2: pair terms and the continuity density rate, gathered per particle.
   const bool rate_density = !density_->is_summation();
   const DensityScheme* continuity = density_.get();
-  for (auto& sc : scratch) sc.pairs = 0;
+  for (auto& sc : scratch) {
+    sc.pairs = 0;
+    sc.fewest = SIZE_MAX;
+    sc.most = 0;
+  }
   for_each_block(*nnps_, ps_, table_, scratch, n_real,
                  [&](std::size_t i, const NeighbourBlock& b, Scratch& s) {
                    s.pairs += static_cast<double>(b.n);
+                   s.fewest = std::min(s.fewest, b.n);
+                   s.most = std::max(s.most, b.n);
                    ParticleRates r;
                    // Fixed particles (walls) keep their place and their energy: only their
                    // density evolves (DualSPHysics's dynamic boundary), so the force terms,
@@ -325,8 +337,16 @@ void Simulation::evaluate(double t, double dt) {
                    rates_.drhodt[i] = r.drhodt;
                  });
   double pairs = 0;
-  for (const auto& sc : scratch) pairs += sc.pairs;
+  std::size_t fewest = SIZE_MAX, most = 0;
+  for (const auto& sc : scratch) {
+    pairs += sc.pairs;
+    fewest = std::min(fewest, sc.fewest);
+    most = std::max(most, sc.most);
+  }
   pair_count_ += pairs;
+  if (n_real > 0)
+    last_neighbours_ = {static_cast<double>(fewest), pairs / static_cast<double>(n_real),
+                        static_cast<double>(most)};
   for (const auto& term : terms_) term->apply(ctx, rates_);
   phases_.forces += seconds_since(t0);
 
@@ -581,12 +601,19 @@ void Simulation::write_checkpoint(const fs::path& file) const {
   armando::write_checkpoint(file, copy, st);
 }
 
-void Simulation::write_outputs(bool final_frame) {
+bool Simulation::write_outputs(bool final_frame) {
   auto t0 = Clock::now();
   if (has_temperature(case_.materials)) fill_temperature(ps_, case_.materials, eos_raw_);
+  bool wrote = false;
   for (auto& w : writers_)
-    if (step_ % w.every == 0 || final_frame) w.writer->write(Frame{ps_, step_, time_});
+    if (step_ % w.every == 0 || final_frame) {
+      w.writer->write(Frame{ps_, step_, time_});
+      wrote = true;
+    }
+  if (diagnostics_)
+    diagnostics_->record({ps_, terms_, table_, step_, time_, dt_, last_neighbours_}, final_frame);
   phases_.output += seconds_since(t0);
+  return wrote;
 }
 
 RunSummary Simulation::run() {
@@ -619,12 +646,15 @@ RunSummary Simulation::run() {
     // Done when the time left is a rounding error of the last step.
     return end_time_ - time_ <= 1e-9 * std::max(dt_, end_time_ * 1e-6);
   };
+  bool wrote_snapshot = false, wrote_checkpoint = false;  // since the last progress line
+  std::size_t shown = 0;                                  // length of the line on the terminal
   while (!finished()) {
     advance();
     const bool last = finished();
     // Writers at their own intervals; the final frame is written once, at the end.
-    if (!last) write_outputs(false);
+    if (!last) wrote_snapshot = write_outputs(false) || wrote_snapshot;
     if (write_ckpt && checkpoint_every_ > 0 && step_ % checkpoint_every_ == 0 && !last) {
+      wrote_checkpoint = true;
       const auto t0 = Clock::now();
       char name[64];
       std::snprintf(name, sizeof name, "checkpoint_%06ld.h5", step_);
@@ -642,17 +672,34 @@ RunSummary Simulation::run() {
         eta = elapsed / static_cast<double>(done) * static_cast<double>(end_step_ - step_);
       else if (end_time_ > 0 && time_ > 0)
         eta = elapsed * (end_time_ - time_) / std::max(1e-300, time_);
+      ProgressInfo pi;
+      pi.step = step_;
+      pi.end_step = end_step_;
+      pi.time = time_;
+      pi.end_time = end_time_;
+      pi.dt = dt_;
+      pi.elapsed_s = elapsed;
+      pi.remaining_s = done > 0 ? eta : -1.0;
+      pi.particle_steps_per_s =
+          elapsed > 0 ? static_cast<double>(ps_.n_real) * static_cast<double>(done) / elapsed : 0.0;
+      pi.wrote = wrote_snapshot && wrote_checkpoint ? "snapshot+checkpoint"
+                 : wrote_snapshot                   ? "snapshot"
+                 : wrote_checkpoint                 ? "checkpoint"
+                                                    : "";
+      wrote_snapshot = wrote_checkpoint = false;
       if (tty) {
-        std::fprintf(stderr, "\rstep %8ld  t = %.6e s  dt = %.3e s  ETA %7.1f s   ", step_, time_,
-                     dt_, eta);
+        // Redrawn in place, one column short of the width so the terminal never wraps it.
+        const std::size_t width = terminal_width();
+        const std::string line = progress_text(pi, width > 1 ? width - 1 : 1);
+        std::fprintf(stderr, "\r%s%*s", line.c_str(),
+                     static_cast<int>(shown > line.size() ? shown - line.size() : 0), "");
+        shown = line.size();
         if (last) std::fprintf(stderr, "\n");
         std::fflush(stderr);
       } else if (!opt_.quiet) {
-        spdlog::info("step {} t = {:.6e} s dt = {:.3e} s ETA {:.1f} s", step_, time_, dt_, eta);
+        spdlog::info("{}", progress_text(pi));
       }
-      if (tty || opt_.quiet)
-        log_to_file_only("info",
-                         fmt::format("step {} t = {:.6e} s dt = {:.3e} s", step_, time_, dt_));
+      if (tty || opt_.quiet) log_to_file_only("info", progress_text(pi));
     }
     check_run_log();
     if (g_stop) {

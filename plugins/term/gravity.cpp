@@ -50,6 +50,15 @@ class GravityTerm final : public Term {
     }
   }
 
+  // The field a = g is -grad(-g.x): the fluid particles' potential energy is -sum m g.x.
+  double potential_energy(const ParticleSet& ps) const override {
+    double u = 0.0;
+    for (std::size_t i = 0; i < ps.n_real; ++i)
+      if (ps.kind[i] == Kind::fluid)
+        u -= ps.m[i] * (g_[0] * ps.x[0][i] + g_[1] * ps.x[1][i] + g_[2] * ps.x[2][i]);
+    return u;
+  }
+
  private:
   double g_[3] = {0.0, 0.0, 0.0};
 };

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "armando/output_diagnostics.hpp"
 #include "armando/params.hpp"
 #include "armando/registry.hpp"
 
@@ -47,7 +48,8 @@ struct Case {
   Params time;    // dt, steps, end_time, cfl, courant, force_factor, print_every
   Params output;  // dir, checkpoint_every, log_file
   std::vector<WriterChoice> writers;
-  std::vector<Params> regions;  // particles: entries (resolved)
+  DiagnosticsChoice diagnostics;  // output.statistics, output.probes
+  std::vector<Params> regions;    // particles: entries (resolved)
   std::vector<std::string> plugin_files;
 
   int material_index(const std::string& name, const SourceLocation& where) const;

@@ -16,6 +16,7 @@
 #include "armando/integrator.hpp"
 #include "armando/kernel.hpp"
 #include "armando/neighbours.hpp"
+#include "armando/run_statistics.hpp"
 #include "armando/smoothing.hpp"
 #include "armando/source.hpp"
 #include "armando/strength.hpp"
@@ -62,6 +63,7 @@ struct RunOptions {
 };
 
 class OutputFolder;
+class RunDiagnostics;
 
 class Simulation final : public Driver {
  public:
@@ -107,7 +109,7 @@ class Simulation final : public Driver {
   struct StepStart;
   void save_step_start();
   [[noreturn]] void fail_step(const RunError& e, long failing_step);
-  void write_outputs(bool final_frame);
+  bool write_outputs(bool final_frame);  // true when a writer wrote a snapshot
   void maybe_reorder();
 
   Case case_;
@@ -160,7 +162,9 @@ class Simulation final : public Driver {
   long evaluations_ = 0;
   std::map<std::string, std::vector<double>> restored_rates_;
   std::unique_ptr<StepStart> step_start_;
-  std::unique_ptr<OutputFolder> folder_;  // locked for the simulation's life
+  std::unique_ptr<OutputFolder> folder_;         // locked for the simulation's life
+  std::unique_ptr<RunDiagnostics> diagnostics_;  // statistics.csv, probe files
+  NeighbourStats last_neighbours_;               // of the last rate evaluation
 };
 
 }  // namespace armando

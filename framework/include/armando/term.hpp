@@ -48,6 +48,14 @@ class Term {
 
   // Limit on dt from this term (force condition etc.); +inf when it sets none.
   virtual double max_dt(const StepContext& ctx, const Rates& rates) const;
+
+  // Potential energy of the real particles in this term's conservative body-force field
+  // (gravity: -sum m g.x) [J; J/m in 2D, J/m^2 in 1D], for the run's energy budget
+  // (output.statistics); 0 for a term that has none.
+  virtual double potential_energy(const ParticleSet& ps) const {
+    (void)ps;
+    return 0.0;
+  }
 };
 
 }  // namespace armando

@@ -58,7 +58,8 @@ std::vector<fs::path> earlier_outputs(const fs::path& dir, const Marker& m,
   for (const auto& e : fs::directory_iterator(dir, ec)) {
     const std::string n = e.path().filename().string();
     bool ours = n == marker_name || is_checkpoint_name(n) || is_temporary_name(e.path()) ||
-                n == m.log_file || n == "armando.log";
+                n == m.log_file || n == "armando.log" || n == "statistics.csv" ||
+                (starts_with(n, "probe_") && fs::path(n).extension() == ".csv");
     for (const auto& s : stems) ours = ours || starts_with(n, s + ".") || starts_with(n, s + "_");
     if (ours && !e.is_directory()) out.push_back(e.path());
   }

@@ -1,0 +1,162 @@
+// armando probe SNAPSHOT.h5... (--at X,Y[,Z] | --line A:B:N)... [--step N] [--kernel NAME]
+//                [-o OUT.csv]
+//
+// Sample written hdf5 snapshots as output.probes samples a running case: kernel
+// interpolation of the fluid particles, Shepard-normalised (armando/probes.hpp), with the
+// kernel of the case that wrote the file. One CSV on stdout (or OUT): the probe columns,
+// one row per snapshot and point.
+#include <yaml-cpp/yaml.h>
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "armando/io/atomic_file.hpp"
+#include "armando/io/particle_file.hpp"
+#include "armando/io/snapshot_info.hpp"
+#include "armando/plugin_loader.hpp"
+#include "armando/probes.hpp"
+#include "cli.hpp"
+#include "commands.hpp"
+
+namespace armando::app {
+
+namespace {
+
+void print_usage() {
+  std::printf(
+      "usage: armando probe SNAPSHOT.h5... (--at X,Y[,Z] | --line X0,Y0[,Z0]:X1,Y1[,Z1]:N)...\n"
+      "                     [--step N] [--kernel NAME] [-o OUT.csv]\n"
+      "Field values at points of written hdf5 snapshots: kernel interpolation of the fluid\n"
+      "particles, Shepard-normalised, as output.probes does during a run.\n"
+      "  --at X,Y[,Z]      a point [m] (repeat for more)\n"
+      "  --line A:B:N      N points from A to B, both included\n"
+      "  --step N          only the snapshot of step N (default: every snapshot in the files)\n"
+      "  --kernel NAME     the kernel (default: the one of the case that wrote the file)\n"
+      "  -o OUT.csv        write the CSV there instead of stdout\n"
+      "columns: file,step,time,point,x,y,z,weight,rho,p,vx,vy,vz,e,temperature\n");
+}
+
+Point3 parse_point(const std::string& text, const std::string& what) {
+  Point3 p{0, 0, 0};
+  std::size_t pos = 0, k = 0;
+  while (pos <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', pos), text.size());
+    double x = 0;
+    const auto [end, ec] = std::from_chars(text.data() + pos, text.data() + comma, x);
+    if (ec != std::errc() || end != text.data() + comma || !std::isfinite(x) || k >= 3)
+      throw InputError(what + " needs X,Y[,Z] in m, got '" + text + "'");
+    p[k++] = x;
+    pos = comma + 1;
+  }
+  return p;
+}
+
+std::vector<Point3> parse_line(const std::string& text) {
+  const std::size_t a = text.find(':'), b = text.rfind(':');
+  if (a == std::string::npos || a == b)
+    throw InputError("--line needs X0,Y0[,Z0]:X1,Y1[,Z1]:N, got '" + text + "'");
+  long n = 0;
+  const std::string ns = text.substr(b + 1);
+  const auto [end, ec] = std::from_chars(ns.data(), ns.data() + ns.size(), n);
+  if (ec != std::errc() || end != ns.data() + ns.size() || n < 2)
+    throw InputError("--line: N must be a whole number >= 2, got '" + ns + "'");
+  return line_points(parse_point(text.substr(0, a), "--line"),
+                     parse_point(text.substr(a + 1, b - a - 1), "--line"), n);
+}
+
+// The kernel the case in the file used, or `name` when given.
+std::shared_ptr<Kernel> kernel_for(const SnapshotInfo& info, const std::string& name, int dim,
+                                   const std::string& file) {
+  Registry& reg = global_registry();
+  YAML::Node node;
+  std::string type = name;
+  if (type.empty()) {
+    if (!info.case_text.empty()) node = YAML::Load(info.case_text)["kernel"];
+    if (node && node.IsMap() && node["type"]) type = node["type"].Scalar();
+    if (node && node.IsScalar()) type = node.Scalar();
+  }
+  if (type.empty())
+    throw InputError(file + ": the file names no kernel (no case_text); give --kernel NAME");
+  const Registry::Entry& e = reg.find("kernel", type, "--kernel");
+  const Params p = name.empty() && node && node.IsMap()
+                       ? Params::from_yaml(node, e.params, "", "kernel '" + type + "'", {"type"})
+                       : Params::from_yaml(YAML::Node(), e.params, "", "kernel '" + type + "'");
+  ModelContext ctx;
+  ctx.dim = dim;
+  ctx.registry = &reg;
+  return reg.create<Kernel>(type, p, ctx);
+}
+
+}  // namespace
+
+int cmd_probe(int argc, char** argv) {
+  if (wants_help(argc, argv)) {
+    print_usage();
+    return exit_ok;
+  }
+  return guarded([&]() -> int {
+    std::vector<std::string> files;
+    std::vector<Point3> points;
+    std::string kernel_name, out;
+    long only_step = -1;
+    for (int i = 1; i < argc; ++i) {
+      const std::string a = argv[i];
+      const auto value = [&]() -> std::string {
+        if (i + 1 >= argc) throw InputError("probe: " + a + " needs a value");
+        return argv[++i];
+      };
+      if (a == "--at") {
+        points.push_back(parse_point(value(), "--at"));
+      } else if (a == "--line") {
+        for (const auto& p : parse_line(value())) points.push_back(p);
+      } else if (a == "--step") {
+        const std::string s = value();
+        const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), only_step);
+        if (ec != std::errc() || end != s.data() + s.size() || only_step < 0)
+          throw InputError("--step needs a step number >= 0, got '" + s + "'");
+      } else if (a == "--kernel") {
+        kernel_name = value();
+      } else if (a == "-o" || a == "--output") {
+        out = value();
+      } else if (!a.empty() && a[0] == '-') {
+        throw InputError("probe: unknown option '" + a +
+                         "'; options: --at, --line, --step, --kernel, -o");
+      } else {
+        files.push_back(a);
+      }
+    }
+    if (files.empty()) throw InputError("probe: give one or more hdf5 snapshot files");
+    if (points.empty()) throw InputError("probe: give points with --at X,Y[,Z] or --line A:B:N");
+
+    std::string csv = "file," + probe_header() + "\n";
+    bool any = false;
+    for (const auto& file : files) {
+      const SnapshotInfo info = read_snapshot_info(file);
+      std::vector<SnapshotInfo::Entry> wanted;
+      for (const auto& e : info.snapshots)
+        if (only_step < 0 || e.step == only_step) wanted.push_back(e);
+      if (info.snapshots.empty()) wanted.push_back({0, 0.0});  // a plain particle file
+      for (const auto& e : wanted) {
+        const ParticleSet ps =
+            info.snapshots.empty() ? read_particle_file(file) : read_snapshot(file, e.step);
+        const auto kernel = kernel_for(info, kernel_name, ps.dim, file);
+        const KernelTable table(*kernel);
+        const auto samples = sample_probes(ps, table, points);
+        for (std::size_t k = 0; k < samples.size(); ++k)
+          csv += file + "," + probe_line(e.step, e.time, k, points[k], samples[k]);
+        any = true;
+      }
+    }
+    if (!any) throw InputError("probe: no snapshot of step " + std::to_string(only_step));
+    if (out.empty())
+      std::fwrite(csv.data(), 1, csv.size(), stdout);
+    else
+      write_file_atomic(out, csv);
+    return exit_ok;
+  });
+}
+
+}  // namespace armando::app
