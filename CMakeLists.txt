@@ -46,6 +46,7 @@ add_custom_target(armando_plugins)
 add_subdirectory(framework)
 add_subdirectory(plugins)
 add_subdirectory(apps)
+add_subdirectory(python)
 
 if(ARMANDO_BUILD_TESTS)
   enable_testing()

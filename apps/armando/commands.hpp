@@ -15,4 +15,5 @@ int cmd_export_legacy(int argc, char** argv);
 int cmd_inspect(int argc, char** argv);
 int cmd_validate(int argc, char** argv);
 int cmd_probe(int argc, char** argv);
+int cmd_convert(int argc, char** argv);
 }  // namespace armando::app

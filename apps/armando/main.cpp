@@ -25,6 +25,7 @@ void usage(std::FILE* f) {
                "  inspect fluka FILE  header, geometry, extremes and values of a USRBIN file\n"
                "  validate [CASE...]  run the validation suite, write its report (--quick)\n"
                "  probe SNAPSHOT --at X,Y[,Z]   field values at points of hdf5 snapshots\n"
+               "  convert SNAPSHOT|DIR --to vtu|pvd|csv|ensight|hdf5   snapshots to a format\n"
                "\n"
                "  --version           print the version\n"
                "exit codes: 0 ok, 1 run failed, 2 bad input\n");
@@ -61,14 +62,15 @@ int main(int argc, char** argv) {
                       {"export-legacy", cmd_export_legacy},
                       {"inspect", cmd_inspect},
                       {"validate", cmd_validate},
-                      {"probe", cmd_probe}};
+                      {"probe", cmd_probe},
+                      {"convert", cmd_convert}};
   for (const auto& s : subs)
     if (cmd == s.name) return s.fn(argc - 1, argv + 1);
   std::string msg = "unknown command '" + cmd + "'";
   if (cmd == "-r" || cmd.rfind("--", 0) == 0) msg = "options come after the command";
   std::fprintf(stderr,
                "armando: error: %s; commands: run, check, plugins, describe, eos, spray, "
-               "import-legacy, export-legacy, inspect, validate, probe\n",
+               "import-legacy, export-legacy, inspect, validate, probe, convert\n",
                msg.c_str());
   return exit_bad_input;
 }

@@ -1,0 +1,1 @@
+"""Python tools shipped with armando (post-processing of its output files)."""
