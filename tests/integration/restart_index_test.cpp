@@ -75,7 +75,7 @@ TEST(RestartIndex, EnsightCaseListsTheWholeRun) {
   const std::size_t first = log.find("case 'blast'");
   ASSERT_NE(first, std::string::npos) << log;
   EXPECT_NE(log.find("case 'blast'", first + 1), std::string::npos) << log;
-  EXPECT_NE(log.find("step 30 t"), std::string::npos) << log;
+  EXPECT_NE(log.find("step 30 of "), std::string::npos) << log;  // the progress line
 }
 
 TEST(RestartIndex, XdmfListsTheWholeRunPerSnapshot) {
