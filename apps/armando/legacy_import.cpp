@@ -293,7 +293,14 @@ Imported import_folder(const fs::path& dir, const Registry& reg, const std::stri
       return false;
     };
     const char* wanted = g_part ? "ghost" : "repulsive";
-    if (takes_points(wanted)) {
+    // Virtual particles written without normals (zero in v_xv.dat's velocity columns) give
+    // no surface to push along: then they are what Liu & Liu's code made of them, particles
+    // in the pair sums that repel the fluid radially (boundary/repulsive, shape: particles).
+    bool have_normals = true;
+    for (const Row& r : virt.rows)
+      if (r.v[0] == 0.0 && r.v[1] == 0.0 && r.v[2] == 0.0) have_normals = false;
+    const bool liu_particles = !g_part && !have_normals && reg.has("boundary", "repulsive");
+    if (takes_points(wanted) && !liu_particles) {
       out.wall_model = wanted;
       y += line("  # virtual particles (v_*.dat): the wall surface of boundary/" + out.wall_model +
                     ", in walls.h5",
@@ -314,16 +321,23 @@ Imported import_folder(const fs::path& dir, const Registry& reg, const std::stri
             "G_PART 1: free-slip ghost walls mirror across the tangent plane of the "
             "nearest virtual particle, as the old code did");
     } else {
-      out.wall_model = "fixed_particles";
-      as.push_back(std::string(g_part ? "G_PART 1 (ghost free-slip walls)"
-                                      : "V_PART 1 (Liu & Liu virtual particles)") +
-                   ": this build has no boundary/" + wanted +
-                   " taking wall points, so the virtual particles become fixed wall particles "
-                   "(boundary/fixed_particles)");
+      out.wall_model = liu_particles ? "repulsive" : "fixed_particles";
+      if (liu_particles)
+        as.push_back(
+            "V_PART 1 with virtual particles without normals: wall particles in the pair sums "
+            "that repel the fluid radially (boundary/repulsive, shape: particles), as Liu & "
+            "Liu's code used them");
+      else
+        as.push_back(std::string(g_part ? "G_PART 1 (ghost free-slip walls)"
+                                        : "V_PART 1 (Liu & Liu virtual particles)") +
+                     ": this build has no boundary/" + wanted +
+                     " taking wall points, so the virtual particles become fixed wall "
+                     "particles (boundary/fixed_particles)");
       y += line("  - {shape: file, path: walls.h5, kind: wall}",
                 "v_xv.dat, v_state.dat, v_other.dat: " + std::to_string(virt.rows.size()) +
                     " virtual particles (normals kept as field 'normal')");
-      boundaries += line("  - {type: fixed_particles}", why);
+      boundaries +=
+          line(liu_particles ? "  - {type: repulsive}" : "  - {type: fixed_particles}", why);
       bool zero_mass = false;
       for (std::size_t i = 0; i < out.walls.size(); ++i)
         if (!(out.walls.m[i] > 0)) {

@@ -88,6 +88,12 @@ const std::vector<ParamSpec>& region_parameters() {
                        "through heat_centre (a heated core)")
           .def(std::vector<double>{}),
       ParamSpec::boolean("exclusive", "skip points that an earlier region already holds").def(true),
+      ParamSpec::reals("cut_point", "m",
+                       "lattice shapes: a point of a cutting plane; with cut_normal, the "
+                       "points on the normal's side are left out (a flat cut of a disc)")
+          .def(std::vector<double>{}),
+      ParamSpec::reals("cut_normal", "", "the cutting plane's normal, pointing to the part cut off")
+          .def(std::vector<double>{}),
   };
   return s;
 }

@@ -96,6 +96,18 @@ Shape make_shape(const Params& r, int dim) {
       return dot(q, q) < R * R;
     };
   }
+  if (!r.reals("cut_point").empty() || !r.reals("cut_normal").empty()) {
+    if (r.reals("cut_point").empty() || r.reals("cut_normal").empty())
+      r.fail(r.reals("cut_point").empty() ? "cut_normal" : "cut_point",
+             "a cut needs both cut_point and cut_normal");
+    const Vec q = vec3(r.reals("cut_point"), dim, r, "cut_point");
+    const Vec n = vec3(r.reals("cut_normal"), dim, r, "cut_normal");
+    if (!(dot(n, n) > 0)) r.fail("cut_normal", "must not be zero");
+    auto whole = std::move(s.inside);
+    s.inside = [whole, q, n](const Vec& p) {
+      return whole(p) && (p[0] - q[0]) * n[0] + (p[1] - q[1]) * n[1] + (p[2] - q[2]) * n[2] <= 0;
+    };
+  }
   return s;
 }
 

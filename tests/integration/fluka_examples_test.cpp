@@ -40,6 +40,10 @@ TEST(FlukaExamples, BinningsAreTheWritersOutput) {
   check_example("thermal_shock_slab.bnn", armando::testing::thermal_shock_slab(),
                 fluka::Form::binary);
   check_example("gaussian_spot.bnn", armando::testing::gaussian_spot(), fluka::Form::merged);
+  check_example("../legacy_examples/graphite_wave/graphite_section.bnn",
+                armando::testing::graphite_section(), fluka::Form::binary);
+  check_example("../legacy_examples/mercury_curtain/mercury_curtain.bnn",
+                armando::testing::mercury_curtain(), fluka::Form::binary);
 }
 
 TEST(FlukaExamples, BeamSpotCaseRunsAndInspects) {

@@ -395,6 +395,64 @@ TEST_F(Legacy, ReportExamplesRoundTripThroughTheLegacyLayout) {
 namespace {
 
 // G_PART 1: free-slip ghost walls on the virtual particles' points and normals.
+// The energy a run's sources deposited, from its log line ("" when absent).
+std::string deposited(const std::string& log) {
+  const std::string key = "energy deposited by sources: ";
+  const std::size_t at = log.find(key);
+  return at == std::string::npos
+             ? ""
+             : log.substr(at + key.size(), log.find('\n', at) - at - key.size());
+}
+
+// A FLUKA-heated example, reduced: exported (EXT_HEAT with its fluka_binning), re-imported,
+// and run from its new folder, depositing the same energy as the case itself.
+void fluka_example_round_trip(const fs::path& root, const std::string& name,
+                              const std::string& reduce, const std::string& steps,
+                              const std::string& allowed_misfit) {
+  const std::string src =
+      std::string(ARMANDO_SOURCE_DIR) + "/configs/legacy_examples/" + name + "/case.yaml";
+  const fs::path old_dir = root / (name + "_old"), new_dir = root / (name + "_new");
+  const auto ex =
+      run_command(armando_exe() + " export-legacy " + src + reduce + " -o " + old_dir.string());
+  ASSERT_EQ(ex.exit_code, 0) << ex.err;
+  std::string misfits = ex.out;
+  if (!allowed_misfit.empty() && misfits.find(allowed_misfit) != std::string::npos) {
+    const std::size_t at = misfits.rfind('\n', misfits.find(allowed_misfit));
+    const std::size_t from = at == std::string::npos ? 0 : at;
+    misfits.erase(from, misfits.find('\n', from + 1) - from);
+  }
+  EXPECT_EQ(misfits.find("does not fit"), std::string::npos) << ex.out;
+  const std::string sph = read_text(old_dir / "input.sph");
+  EXPECT_NE(sph.find("EXT_HEAT 1"), std::string::npos) << sph;
+  ASSERT_TRUE(fs::exists(old_dir / "fluka_binning"));
+  const auto im =
+      run_command(armando_exe() + " import-legacy " + old_dir.string() + " -o " + new_dir.string());
+  ASSERT_EQ(im.exit_code, 0) << im.err;
+  const std::string yaml = read_text(new_dir / "case.yaml");
+  EXPECT_NE(yaml.find("type: fluka"), std::string::npos) << yaml;
+  EXPECT_NE(yaml.find("# EXT_HEAT 1"), std::string::npos) << yaml;
+  const auto a =
+      run_command(armando_exe() + " run " + src + reduce + " --steps " + steps +
+                  " --set output.writers=[] --output " + (root / (name + "_a")).string());
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  const auto b = run_command("cd " + new_dir.string() + " && " + armando_exe() +
+                             " run case.yaml --steps " + steps + " --output out");
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  EXPECT_FALSE(deposited(a.err).empty()) << a.err;
+  EXPECT_EQ(deposited(a.err), deposited(b.err));
+}
+
+TEST_F(Legacy, GraphiteWaveExampleRoundTripsWithItsFlukaHeating) {
+  fluka_example_round_trip(root_, "graphite_wave",
+                           " --set particles.0.dx=1.2e-3 --set particles.1.dx=1.2e-3 "
+                           "--set particles.1.radius=0.0336",
+                           "14", "wall particles without a 'normal' field");
+}
+
+TEST_F(Legacy, MercuryCurtainExampleRoundTripsWithItsFlukaHeating) {
+  fluka_example_round_trip(root_, "mercury_curtain", " --set particles.0.dx=4e-3", "5", "");
+}
+
 TEST_F(Legacy, GhostFlagMakesGhostWallsOnTheVirtualParticles) {
   std::string sph = kFigure14;
   sph.replace(sph.find("V_PART 1"), 8, "V_PART 1 G_PART 1");

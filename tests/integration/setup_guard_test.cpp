@@ -184,3 +184,32 @@ TEST(SetupGuard, SecondSignalEndsAStuckStepAtOnce) {
   EXPECT_NE(r.err.find("second signal: stopping now"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("no checkpoint was written"), std::string::npos) << r.err;
 }
+
+TEST(SetupGuard, CutRemovesTheHalfSpaceBeyondItsPlane) {
+  const fs::path d = fresh_scratch("armando_setup_guard", "cut");
+  // A disc of radius 0.5 (dx 0.05: 316 particles) cut at y = 0.3: the segment beyond holds
+  // the lattice points with y > 0.3 inside the circle.
+  const std::string disc =
+      "  - {shape: sphere, centre: [0, 0], radius: 0.5, dx: 0.05, e: 2.5, h: 0.06";
+  const auto whole = cmd("check", d, gas2d(disc + "}\n"));
+  ASSERT_EQ(whole.exit_code, 0) << whole.err;
+  const auto cut = cmd("check", d, gas2d(disc + ", cut_point: [0, 0.3], cut_normal: [0, 2]}\n"));
+  ASSERT_EQ(cut.exit_code, 0) << cut.err;
+  // Lattice points (cell-centred, y = -0.475 ... 0.475) beyond y = 0.3 inside the circle.
+  int beyond = 0;
+  for (int i = 0; i < 20; ++i)
+    for (int j = 0; j < 20; ++j) {
+      const double x = -0.475 + 0.05 * i, y = -0.475 + 0.05 * j;
+      if (x * x + y * y < 0.25 && y > 0.3) ++beyond;
+    }
+  auto count = [](const std::string& out) {
+    const std::size_t at = out.find(" particles)");
+    return std::stoi(out.substr(out.rfind(' ', at - 1) + 1, at));
+  };
+  EXPECT_GT(beyond, 10);
+  EXPECT_EQ(count(whole.out) - count(cut.out), beyond) << whole.out << cut.out;
+  const auto half = cmd("check", d, gas2d(disc + ", cut_point: [0, 0.3]}\n"));
+  EXPECT_EQ(half.exit_code, 2) << half.err;
+  EXPECT_NE(half.err.find("a cut needs both cut_point and cut_normal"), std::string::npos)
+      << half.err;
+}

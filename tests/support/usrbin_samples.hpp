@@ -125,4 +125,57 @@ inline fluka::Usrbin gaussian_spot() {
   return u;
 }
 
+// configs/legacy_examples/graphite_wave/graphite_section.bnn: a stand-in for the report's
+// FLUKA file of the 2D graphite example (its own file is not available): an electron-beam
+// spot in the section's plane, Gaussian with sigma 2 mm centred 1 cm from the centre towards
+// the flat cut, 0.0536 GeV/cm^3 per electron at its peak, so that 3.03e13 electrons give
+// graphite (1830 kg/m^3, 710 J/(kg K)) +200 K there. Cartesian, 0.5 mm bins over the 6 cm
+// section, one bin through the (2D) depth around z = 0.
+inline fluka::Usrbin graphite_section() {
+  fluka::Usrbin u = usrbin_run("Electron spot on a graphite collimator section (made by armando)");
+  u.primaries = 100000;
+  u.weight = 1e5;
+  fluka::Detector d;
+  d.name = "GrEdep";
+  d.type = 10;
+  d.x = {-3.0, 3.0, 120};
+  d.y = {-3.0, 3.0, 120};
+  d.z = {-1.0, 1.0, 1};
+  d.values.resize(d.size());
+  for (int iy = 0; iy < d.y.n; ++iy)
+    for (int ix = 0; ix < d.x.n; ++ix) {
+      const double x = d.x.centre(ix), y = d.y.centre(iy) - 1.0;
+      d.values[d.index(ix, iy, 0)] = 0.0536 * std::exp(-0.5 * (x * x + y * y) / 0.04);
+    }
+  u.detectors.push_back(d);
+  return u;
+}
+
+// configs/legacy_examples/mercury_curtain/mercury_curtain.bnn: a stand-in for the report's
+// curtain binning: a proton beam along +y through the 8 cm of the model, Gaussian in x and z
+// (sigma 1 cm, on the axis x = z = 0), falling by 30 % along its 8 cm path; 0.08 GeV/cm^3 per
+// proton at the entrance on the axis, so that 4 mA (2.5e16 protons/s) deposit the report's
+// maximum 320 kW/cm^3. Cartesian, 2 mm bins over x [-2, 2], y [0, 8], z [-4, 4] cm.
+inline fluka::Usrbin mercury_curtain() {
+  fluka::Usrbin u = usrbin_run("Proton beam through a mercury curtain (made by armando)");
+  u.primaries = 100000;
+  u.weight = 1e5;
+  fluka::Detector d;
+  d.name = "HgCurtain";
+  d.type = 10;
+  d.x = {-2.0, 2.0, 20};
+  d.y = {0.0, 8.0, 40};
+  d.z = {-4.0, 4.0, 40};
+  d.values.resize(d.size());
+  for (int iz = 0; iz < d.z.n; ++iz)
+    for (int iy = 0; iy < d.y.n; ++iy)
+      for (int ix = 0; ix < d.x.n; ++ix) {
+        const double x = d.x.centre(ix), y = d.y.centre(iy), z = d.z.centre(iz);
+        d.values[d.index(ix, iy, iz)] =
+            0.08 * std::exp(-0.5 * (x * x + z * z)) * (1.0 - 0.3 * y / 8.0);
+      }
+  u.detectors.push_back(d);
+  return u;
+}
+
 }  // namespace armando::testing

@@ -18,10 +18,11 @@ struct SetupEstimate {
   double available_bytes = 0;  // what this process may still use (0: unknown)
 };
 
-// Resident bytes of a run per particle and the fixed part, from peak RSS of the 3D gas sphere
-// at 65,752 and 268,096 particles (55.4 and 180.2 MiB: 647 B a particle; `armando run
-// configs/gas_sphere_3d.yaml --set particles.0.dx=0.004` then 0.0025). Rounded up.
-inline constexpr double estimate_bytes_per_particle = 700.0;
+// Resident bytes of a run per particle and the fixed part, from peak RSS: 647 B a particle
+// for the 3D gas sphere (65,752 and 268,096 particles: 55.4 and 180.2 MiB), 852 B for the
+// FLUKA-heated mercury curtain (595,508 particles, 514 MiB: source, heating and temperature
+// fields). Rounded up from the larger.
+inline constexpr double estimate_bytes_per_particle = 900.0;
 inline constexpr double estimate_base_bytes = 40.0 * 1048576.0;
 
 // Count the particles of every region (lattices from their shape and dx, particle files from
