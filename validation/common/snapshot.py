@@ -6,9 +6,14 @@ names are tolerated.  Non-numeric cells (e.g. a material name) become NaN in tha
 import os
 import sys
 
-# The source tree's module first, so validation reads files with the code beside it.
-_PYTHON = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python")
-if os.path.isdir(_PYTHON) and _PYTHON not in sys.path:
-    sys.path.insert(0, _PYTHON)
+# The module beside this code first: python/ in the source tree, or, for an installed suite
+# (PREFIX/share/armando/validation/common), PREFIX/lib/python3/site-packages.
+_HERE = os.path.dirname(os.path.abspath(__file__))
+for _python in (os.path.join(_HERE, "..", "..", "python"),
+                os.path.join(_HERE, "..", "..", "..", "..", "lib", "python3", "site-packages")):
+    if os.path.isfile(os.path.join(_python, "armando", "snapshots.py")):
+        if _python not in sys.path:
+            sys.path.insert(0, _python)
+        break
 
 from armando.snapshots import SnapshotError, load, read_csv, require, series, write_csv  # noqa: E402,F401
