@@ -4,7 +4,6 @@
 
 #include <array>
 #include <cmath>
-#include <functional>
 
 #include "region_shape.hpp"
 #include "setup_checks.hpp"

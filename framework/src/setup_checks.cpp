@@ -88,8 +88,7 @@ void check_coincident(const Case& c, const ParticleSet& ps) {
                   "): SPH cannot tell them apart; check overlapping regions or the particle file");
 }
 
-void check_smoothing(const Case& c, const ParticleSet& ps,
-                     const std::vector<double>& dx_of_region) {
+void check_smoothing(const Case& c, const std::vector<double>& dx_of_region) {
   for (std::size_t r = 0; r < c.regions.size() && r < dx_of_region.size(); ++r) {
     const double dx = dx_of_region[r];
     if (!(dx > 0)) continue;
@@ -107,7 +106,6 @@ void check_smoothing(const Case& c, const ParticleSet& ps,
           "particles[{}]: h = {} m is {} dx; SPH kernels are made for h of about 1 to 2 dx", r,
           g(h), g(ratio));
   }
-  (void)ps;
 }
 
 }  // namespace
@@ -120,7 +118,7 @@ void check_particle_setup(const Case& c, const ParticleSet& ps,
   for (double dx : dx_of_region)
     if (dx > 0) min_dx = min_dx > 0 ? std::min(min_dx, dx) : dx;
   check_extent(c, ps, min_dx);
-  check_smoothing(c, ps, dx_of_region);
+  check_smoothing(c, dx_of_region);
   check_coincident(c, ps);
   std::size_t moving = 0;
   for (std::size_t i = 0; i < ps.n_real; ++i)
