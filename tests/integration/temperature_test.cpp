@@ -10,34 +10,17 @@
 #include <string>
 #include <vector>
 
+#include "csv_column.hpp"
 #include "run_command.hpp"
 
 namespace fs = std::filesystem;
 using armando::testing::armando_exe;
+using armando::testing::column;
 using armando::testing::read_text;
 using armando::testing::run_command;
 using armando::testing::write_text;
 
 namespace {
-
-// Column `name` of every row of a CSV snapshot.
-std::vector<double> column(const std::string& csv, const std::string& name) {
-  std::istringstream in(csv);
-  std::string line, cell;
-  std::getline(in, line);
-  std::istringstream head(line);
-  int col = -1;
-  for (int k = 0; std::getline(head, cell, ','); ++k)
-    if (cell == name) col = k;
-  EXPECT_GE(col, 0) << name << " not in " << line;
-  std::vector<double> v;
-  while (col >= 0 && std::getline(in, line)) {
-    std::istringstream row(line);
-    for (int k = 0; std::getline(row, cell, ','); ++k)
-      if (k == col) v.push_back(std::stod(cell));
-  }
-  return v;
-}
 
 // A mercury column at rest, rho0, heated uniformly by `rise` K; zero steps (the initial
 // snapshot only).
