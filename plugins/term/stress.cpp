@@ -26,6 +26,15 @@
 // of W(dp_i, h_i) and W(dp_j, h_j), symmetric in i, j). It enters the
 // energy equation with T_ij (total energy stays conserved).
 //
+// correction: bonet_lok replaces grad_i W_ij by (L_i + L_j)/2 grad_i W_ij in the momentum and
+// energy sums (L the Bonet & Lok 1999 correction, kernel_correction.hpp; the pair mean keeps
+// the pair gradient antisymmetric, so momentum and total energy stay conserved pair by pair,
+// angular momentum no longer exactly): the stress divergence is consistent at a free surface,
+// where the plain sums see part of the kernel and make a thin body soft (a free rod 6
+// particles wide carries its pulse 16 % below sqrt(E/rho), tests/validation/free_rod_test.cpp;
+// with velocity_gradient: bonet_lok as well, -1.4 %). The corrected operators damp particle
+// modes less: that test needs artificial viscosity alpha 1, beta 2 to stay stable.
+//
 // Damage D (strength.hpp; tensile failure) scales S and a negative pressure by 1 - D.
 //
 // Time step: the longitudinal wave c_L^2 = c^2 + 4 G/(3 rho) is faster than the bulk sound
@@ -62,6 +71,11 @@ class StressTerm final : public Term {
                           "velocity gradient of the stress rate: plain SPH sum, or corrected "
                           "by Bonet & Lok 1999 (exact for linear fields, free surfaces too)")
             .def("plain"),
+        ParamSpec::choice("correction", {"none", "bonet_lok"},
+                          "kernel gradient correction of the momentum and energy sums: none, or "
+                          "Bonet & Lok 1999 as the pair mean (L_i + L_j)/2 (consistent at free "
+                          "surfaces; momentum and energy still conserved)")
+            .def("none"),
         ParamSpec::real("artificial_stress", "",
                         "artificial stress factor eps (Gray, Monaghan & Swift 2001 use 0.3); "
                         "0 = off")
@@ -79,13 +93,14 @@ class StressTerm final : public Term {
   StressTerm(const Params& p, const ModelContext& ctx)
       : squares_(p.string("form") == "squares"),
         corrected_(p.string("velocity_gradient") == "bonet_lok"),
+        force_corrected_(p.string("correction") == "bonet_lok"),
         eps_as_(p.real("artificial_stress")),
         n_as_(p.real("artificial_stress_exponent")),
         courant_(p.real("courant")),
         dim_(ctx.dim) {}
 
   bool evolves_stress() const override { return true; }
-  bool needs_prepass() const override { return solids_; }
+  bool needs_prepass() const override { return solids_ || force_corrected_; }
 
   void begin(const StepContext& ctx) override {
     const ParticleSet& ps = ctx.ps;
@@ -108,6 +123,7 @@ class StressTerm final : public Term {
     art_.assign(as ? 6 * n : 0, 0.0);
     w_ref_.assign(as ? n : 0, 0.0);
     if (solids_) grad_.assign(9 * n, 0.0);
+    corr_.assign(force_corrected_ ? 9 * n : 0, 0.0);
     ParallelErrors errors;
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
@@ -128,8 +144,15 @@ class StressTerm final : public Term {
   }
 
   void prepass(std::size_t i, const NeighbourBlock& block, const StepContext& ctx) override {
-    if (i >= ctx.ps.n_real) return;  // only real particles get a stress rate
     const ParticleSet& ps = ctx.ps;
+    const bool real = i < ps.n_real;  // only real particles get a stress rate
+    const bool need_l = force_corrected_ || (corrected_ && real);
+    const GradientCorrection lc =
+        need_l ? bonet_lok_correction(ps, i, block, dim_) : GradientCorrection{};
+    if (force_corrected_)
+      for (int a = 0; a < 3; ++a)
+        for (int c = 0; c < 3; ++c) corr_[9 * i + static_cast<std::size_t>(3 * a + c)] = lc.L[a][c];
+    if (!solids_ || !real) return;
     const double *m = ps.m.data(), *rho = ps.rho.data();
     const BlockView b(block);
     // G^ac = sum_j V_j (v_j - v_i)^a g^c = - sum_j V_j dv^a g^c.
@@ -142,7 +165,6 @@ class StressTerm final : public Term {
     });
     double* L = &grad_[9 * i];
     if (corrected_) {
-      const GradientCorrection lc = bonet_lok_correction(ps, i, block, dim_);
       for (int a = 0; a < 3; ++a)
         for (int c = 0; c < 3; ++c) {
           double sum = 0.0;
@@ -156,16 +178,11 @@ class StressTerm final : public Term {
 
   void accumulate(std::size_t i, const NeighbourBlock& block, const StepContext& ctx,
                   ParticleRates& r) const override {
-    if (eps_as_ > 0) {
-      if (squares_)
-        run<true, true>(i, block, ctx, r);
-      else
-        run<false, true>(i, block, ctx, r);
-    } else if (squares_) {
-      run<true, false>(i, block, ctx, r);
-    } else {
-      run<false, false>(i, block, ctx, r);
-    }
+    const bool as = eps_as_ > 0;
+    if (force_corrected_)
+      dispatch<true>(as, i, block, ctx, r);
+    else
+      dispatch<false>(as, i, block, ctx, r);
   }
 
   // The Jaumann rate of S of every real particle of a solid.
@@ -249,7 +266,22 @@ class StressTerm final : public Term {
     w_ref_[i] = ctx.kernel.eval(dp, ps.h[i], gf);
   }
 
-  template <bool Squares, bool Artificial>
+  template <bool Corrected>
+  void dispatch(bool as, std::size_t i, const NeighbourBlock& block, const StepContext& ctx,
+                ParticleRates& r) const {
+    if (as) {
+      if (squares_)
+        run<true, true, Corrected>(i, block, ctx, r);
+      else
+        run<false, true, Corrected>(i, block, ctx, r);
+    } else if (squares_) {
+      run<true, false, Corrected>(i, block, ctx, r);
+    } else {
+      run<false, false, Corrected>(i, block, ctx, r);
+    }
+  }
+
+  template <bool Squares, bool Artificial, bool Corrected>
   void run(std::size_t i, const NeighbourBlock& block, const StepContext& ctx,
            ParticleRates& r) const {
     const FieldView f(ctx.ps);
@@ -259,6 +291,7 @@ class StressTerm final : public Term {
     const double qi = inv_rho_[i];
     const double* wref = w_ref_.data();
     const double* ri = Artificial ? &art_[6 * i] : nullptr;
+    const double* Li = Corrected ? &corr_[9 * i] : nullptr;
     const auto s = pair_sums<4>(b.n, [&](std::size_t k, double(&t)[4]) {
       const Index j = b.j[k];
       const double* fj = &fac[6 * static_cast<std::size_t>(j)];
@@ -271,7 +304,17 @@ class StressTerm final : public Term {
         const double fr = std::pow(2.0 * b.w[k] / (wref[i] + wref[j]), n_as_) * f.m[j];
         for (int c = 0; c < 6; ++c) T[c] += fr * (ri[c] + rj[c]);
       }
-      const double gx = b.gx[k], gy = b.gy[k], gz = b.gz[k];
+      double gx = b.gx[k], gy = b.gy[k], gz = b.gz[k];
+      if constexpr (Corrected) {
+        // (L_i + L_j)/2: the pair gradient stays antisymmetric (momentum and energy kept).
+        const double* Lj = &corr_[9 * static_cast<std::size_t>(j)];
+        double L[9];
+        for (int c = 0; c < 9; ++c) L[c] = 0.5 * (Li[c] + Lj[c]);
+        const double x = L[0] * gx + L[1] * gy + L[2] * gz;
+        const double y = L[3] * gx + L[4] * gy + L[5] * gz;
+        gz = L[6] * gx + L[7] * gy + L[8] * gz;
+        gx = x, gy = y;
+      }
       const double ax = T[0] * gx + T[3] * gy + T[4] * gz;
       const double ay = T[3] * gx + T[1] * gy + T[5] * gz;
       const double az = T[4] * gx + T[5] * gy + T[2] * gz;
@@ -288,8 +331,9 @@ class StressTerm final : public Term {
   std::vector<double> art_;    // R_i (already / rho_i^2), xx yy zz xy xz yz
   std::vector<double> w_ref_;  // W(dp_i, h_i)
   std::vector<double> grad_;   // L_i = dv^a/dx^b, row-major, real particles
+  std::vector<double> corr_;   // L_i of the momentum sums (correction: bonet_lok), row-major
   std::vector<double> g_;      // shear modulus by material (0: fluid)
-  bool squares_, corrected_;
+  bool squares_, corrected_, force_corrected_;
   double eps_as_, n_as_, courant_;
   int dim_;
   bool solids_ = true;  // set by begin(): some material has strength

@@ -233,11 +233,13 @@ struct Solid {
 
 // Momentum and total energy of the stress term, pair by pair: on a random cloud with random
 // deviators, sum m a = 0 and sum m (v . a + de/dt) = 0 to rounding, for both forms, with and
-// without artificial stress (tension in the random states switches it on).
+// without artificial stress (tension in the random states switches it on), and with the
+// pair-mean kernel correction (correction: bonet_lok).
 TEST(StressTerm, ConservesMomentumAndEnergy) {
   for (const char* yaml :
        {"{form: squares}", "{form: product}", "{form: squares, artificial_stress: 0.3}",
-        "{form: product, artificial_stress: 0.3}"})
+        "{form: product, artificial_stress: 0.3}", "{form: squares, correction: bonet_lok}",
+        "{form: product, correction: bonet_lok, artificial_stress: 0.3}"})
     for (int dim = 1; dim <= 3; ++dim) {
       testing::CloudRanges ranges;
       ranges.p[0] = -2e5;  // tension too
@@ -260,6 +262,7 @@ TEST(StressTerm, ConservesMomentumAndEnergy) {
       StepContext ctx{ps, kt, eos, dim, 0.0, 0.0, 0};
       ctx.strength = &strength;
       term->begin(ctx);
+      for (std::size_t i = 0; i < ps.size(); ++i) term->prepass(i, blocks[i], ctx);
       double mom[3] = {0, 0, 0}, energy = 0, scale = 0;
       for (std::size_t i = 0; i < ps.n_real; ++i) {
         ParticleRates r;
