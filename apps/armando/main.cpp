@@ -6,6 +6,7 @@
 #include "armando/version.hpp"
 #include "cli.hpp"
 #include "commands.hpp"
+#include "wait_policy.hpp"
 
 namespace {
 
@@ -48,6 +49,7 @@ int main(int argc, char** argv) {
     std::printf("armando %s (plugin ABI %d)\n", armando::version, armando::abi_version);
     return exit_ok;
   }
+  ensure_passive_wait(argv);  // may re-execute this program once
   struct Sub {
     const char* name;
     int (*fn)(int, char**);
