@@ -12,6 +12,13 @@
 // (kappa h_max + skin) / cells_per_support: finer cells cut the candidates per neighbour
 // (27/(4pi/3) = 6.4 in 3D for one cell per support) at the cost of more ranges per query.
 //
+// Stored lists (stored_list: true; pair_list.hpp): from the second evaluation of a build on,
+// each particle filters its candidates within support + skin at the build instead of its
+// rows -- the same slots in the same order, so the same blocks bit for bit. Off by default:
+// on the development machine (AVX-512) they cost ~650 B a particle and a build of about two
+// pair passes, and the pair pass did not get faster than streaming the rows
+// (bench/README.md, "Stored neighbour lists").
+//
 // Refresh: needs_rebuild() is true every `refresh` steps, whenever the particle count
 // changed (ghosts made anew with another count), and early whenever the skin no longer
 // covers the motion since the build (see skin_guard.hpp) -- so the candidates are always a
@@ -24,6 +31,7 @@
 
 #include "armando/neighbours.hpp"
 #include "cell_grid.hpp"
+#include "pair_list.hpp"
 #include "range_filter.hpp"
 #include "skin_guard.hpp"
 
@@ -47,6 +55,11 @@ class LinkedList final : public NeighbourSearch {
                            "2: 5^d cells with fewer candidates)")
             .def(2L)
             .range(1, 4),
+        ParamSpec::boolean("stored_list",
+                           "between rebuilds, filter each particle's candidates stored at the "
+                           "build (within support + skin) instead of its rows of cells; used "
+                           "when the previous build served more than one evaluation")
+            .def(false),
         ParamSpec::integer("reorder_every",
                            "sort the particles in cell order every this many steps for memory "
                            "locality (0: never)")
@@ -58,7 +71,8 @@ class LinkedList final : public NeighbourSearch {
   LinkedList(const Params& p, const ModelContext&)
       : refresh_(p.integer("refresh")),
         skin_fraction_(p.given("skin") || p.integer("refresh") > 1 ? p.real("skin") : 0.0),
-        cells_per_support_(static_cast<int>(p.integer("cells_per_support"))) {}
+        cells_per_support_(static_cast<int>(p.integer("cells_per_support"))),
+        stored_list_(p.boolean("stored_list")) {}
 
   void build(const ParticleSet& ps, double kappa) override {
     const std::size_t n = ps.size();
@@ -71,6 +85,13 @@ class LinkedList final : public NeighbourSearch {
     // the memory of sparse or elongated sets.
     const double edge = support / cells_per_support_ * (1.0 + 1e-7);
     grid_.build(ps, n, ps.dim, box, edge, 8 * n + 64);
+    list_.clear();
+    evaluations_of_build_ = 0;
+    build_h_.clear();
+    if (stored_list_ && guard_.skin() > 0.0) {
+      grid_.sync(ps);
+      build_h_.assign(grid_.sorted_h(), grid_.sorted_h() + n);
+    }
     dim_ = ps.dim;
     n_real_ = ps.n_real;
     built_step_ = last_query_step_;
@@ -84,6 +105,7 @@ class LinkedList final : public NeighbourSearch {
     if (built_ && ps.size() == grid_.count()) {
       grid_.sync(ps);
       synced_generation_ = generation_;
+      update_list(ps);
     }
   }
 
@@ -94,25 +116,6 @@ class LinkedList final : public NeighbourSearch {
                   NeighbourScratch& scratch, NeighbourBlock& b) const override {
     if (synced_generation_ != generation_)
       throw std::logic_error("nnps/linked_list: neighbours() after build() without prepare()");
-    const double reach = 0.5 * guard_.kappa() * (ps.h[i] + guard_.h_max()) + guard_.skin();
-    const std::size_t cell = grid_.cell(i);
-    auto& ranges = scratch.ranges;
-    if (scratch.owner != this || scratch.generation != generation_ || scratch.key != cell ||
-        scratch.reach != reach) {
-      ranges.clear();
-      grid_.for_each_range(i, reach, [&](std::uint32_t lo, std::uint32_t hi_end) {
-        if (lo == hi_end) return;
-        if (!ranges.empty() && ranges.back() == lo)
-          ranges.back() = hi_end;  // adjacent rows (1D, or a grid one cell wide) merge
-        else
-          ranges.insert(ranges.end(), {lo, hi_end});
-      });
-      nnps::make_chunks(ranges.data(), ranges.size() / 2, scratch.chunk_start, scratch.chunk_count);
-      scratch.owner = this;
-      scratch.generation = generation_;
-      scratch.key = cell;
-      scratch.reach = reach;
-    }
     const std::uint32_t self = grid_.slot(i);
     const nnps::RangeQuery q{grid_.sorted_x(0),
                              grid_.sorted_x(1),
@@ -125,12 +128,19 @@ class LinkedList final : public NeighbourSearch {
                              grid_.sorted_h()[self],
                              0.5 * kt.support(),
                              self};
-    const std::size_t nchunks = scratch.chunk_start.size();
-    b.ensure(8 * nchunks + 8);
     static_assert(sizeof(Index) == sizeof(std::uint32_t), "slots are kept in the j array");
     bool uniform_h = true;
-    const std::size_t n = nnps::filter_chunks(
-        q, scratch.chunk_start.data(), scratch.chunk_count.data(), nchunks, b.j.data(), uniform_h);
+    std::size_t n = 0;
+    if (!list_.empty()) {
+      b.ensure(list_.size(i) + 8);
+      n = nnps::filter_list(q, list_.slots(i), list_.size(i), b.j.data(), uniform_h);
+    } else {
+      cache_rows(ps, i, scratch);
+      const std::size_t nchunks = scratch.chunk_start.size();
+      b.ensure(8 * nchunks + 8);
+      n = nnps::filter_chunks(q, scratch.chunk_start.data(), scratch.chunk_count.data(), nchunks,
+                              b.j.data(), uniform_h);
+    }
     b.n = n;
     nnps::fill_from_slots(q, n, b.j.data(), b.dx.data(), b.dy.data(), b.dz.data(), b.r.data());
     finish_block(ps, kt, i, b, uniform_h);
@@ -159,10 +169,79 @@ class LinkedList final : public NeighbourSearch {
   }
 
  private:
+  // The chunks of i's rows of cells in the thread's scratch, reused while consecutive
+  // particles share a cell.
+  void cache_rows(const ParticleSet& ps, std::size_t i, NeighbourScratch& scratch) const {
+    const double reach = 0.5 * guard_.kappa() * (ps.h[i] + guard_.h_max()) + guard_.skin();
+    const std::size_t cell = grid_.cell(i);
+    auto& ranges = scratch.ranges;
+    if (scratch.owner != this || scratch.generation != generation_ || scratch.key != cell ||
+        scratch.reach != reach) {
+      ranges.clear();
+      grid_.for_each_range(i, reach, [&](std::uint32_t lo, std::uint32_t hi_end) {
+        if (lo == hi_end) return;
+        if (!ranges.empty() && ranges.back() == lo)
+          ranges.back() = hi_end;  // adjacent rows (1D, or a grid one cell wide) merge
+        else
+          ranges.insert(ranges.end(), {lo, hi_end});
+      });
+      nnps::make_chunks(ranges.data(), ranges.size() / 2, scratch.chunk_start, scratch.chunk_count);
+      scratch.owner = this;
+      scratch.generation = generation_;
+      scratch.key = cell;
+      scratch.reach = reach;
+    }
+  }
+
+  // At the second evaluation of a build (so never for builds that serve one: rebuilt every
+  // step for variable h, ghosts or refresh 1), the stored lists from the positions the guard
+  // recorded at the build, so that the guard's skin covers them; only while every h is as
+  // at the build (the grid's reach allows for growth, the lists do not).
+  void update_list(const ParticleSet& ps) {
+    if (evaluations_of_build_ == 1 && !build_h_.empty()) {
+      const std::size_t n = grid_.count();
+      if (std::equal(build_h_.begin(), build_h_.end(), grid_.sorted_h())) {
+        std::vector<double> at[3];
+        const Index* idx = grid_.sorted().data();
+        for (int d = 0; d < 3; ++d) {
+          at[d].resize(n);
+          const double* x0 = guard_.recorded(d);
+#pragma omp parallel for schedule(static)
+          for (std::size_t k = 0; k < n; ++k) at[d][k] = x0[idx[k]];
+        }
+        const nnps::RangeQuery q{at[0].data(),
+                                 at[1].data(),
+                                 at[2].data(),
+                                 build_h_.data(),
+                                 idx,
+                                 0.0,
+                                 0.0,
+                                 0.0,
+                                 0.0,
+                                 0.0,
+                                 0};
+        const double* h = ps.h.data();
+        list_.build(grid_, q, 0.5 * guard_.kappa(), guard_.skin(), [&](std::size_t i) {
+          return 0.5 * guard_.kappa() * (h[i] + guard_.h_max()) + guard_.skin();
+        });
+        list_h_.swap(build_h_);
+      }
+      std::vector<double>().swap(build_h_);
+    }
+    ++evaluations_of_build_;
+    if (!list_.empty() && !std::equal(list_h_.begin(), list_h_.end(), grid_.sorted_h()))
+      list_.clear();
+  }
+
   long refresh_;
   double skin_fraction_;
   int cells_per_support_;
+  bool stored_list_;
   nnps::CellGrid grid_;
+  nnps::PairList list_;
+  std::vector<double> build_h_;    // h in slot order at the build, until update_list()
+  std::vector<double> list_h_;     // h in slot order when list_ was built
+  long evaluations_of_build_ = 0;  // prepare() calls since the last build
   nnps::SkinGuard guard_;
   int dim_ = 0;
   std::size_t n_real_ = 0;

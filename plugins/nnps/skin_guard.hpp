@@ -29,6 +29,8 @@ class SkinGuard {
   double skin() const { return skin_; }
   double kappa() const { return kappa_; }
   std::size_t count() const { return x0_[0].size(); }
+  // Coordinate d of every particle as recorded (index order).
+  const double* recorded(int d) const { return x0_[static_cast<std::size_t>(d)].data(); }
 
  private:
   std::array<std::vector<double>, 3> x0_;

@@ -461,3 +461,64 @@ TEST(LinkedList, RejectsBadParameters) {
 }
 
 }  // namespace
+
+// The stored lists (stored_list: true) give the grid's blocks bit for bit: same entries in
+// the same order, every array equal, at the build and at later evaluations while the skin
+// covers the motion, and after h changed (the lists are dropped for the grid's rows).
+TEST(LinkedList, StoredListKeepsTheGridsBlocksBitForBit) {
+  for (int dim = 1; dim <= 3; ++dim) {
+    SCOPED_TRACE("dim " + std::to_string(dim));
+    ParticleSet ps = make_set(Layout::random, dim, dim == 1 ? 300 : 1500, true, 41u);
+    const TestKernel k(dim);
+    const armando::KernelTable kt(k);
+    auto rows = make_nnps("linked_list", "{refresh: 10, skin: 0.3}");
+    auto stored = make_nnps("linked_list", "{refresh: 10, skin: 0.3, stored_list: true}");
+    rows->build(ps, kKappa);
+    stored->build(ps, kKappa);
+    double hmax = 0.0;
+    for (double h : ps.h) hmax = std::max(hmax, h);
+    const auto same_blocks = [&](const ParticleSet& now) {
+      rows->prepare(now);
+      stored->prepare(now);
+      armando::NeighbourScratch sa, sb;
+      armando::NeighbourBlock a, b;
+      std::size_t differ = 0, pairs = 0;
+      const auto want = direct_pairs(now);
+      for (std::size_t i = 0; i < now.size(); ++i) {
+        rows->neighbours(now, kt, i, sa, a);
+        stored->neighbours(now, kt, i, sb, b);
+        const auto n = static_cast<long>(a.n);
+        bool eq = a.n == b.n && std::equal(a.j.begin(), a.j.begin() + n, b.j.begin());
+        for (auto m : {&armando::NeighbourBlock::dx, &armando::NeighbourBlock::dy,
+                       &armando::NeighbourBlock::dz, &armando::NeighbourBlock::r,
+                       &armando::NeighbourBlock::w, &armando::NeighbourBlock::gx,
+                       &armando::NeighbourBlock::gy, &armando::NeighbourBlock::gz})
+          eq = eq && std::equal((a.*m).begin(), (a.*m).begin() + n, (b.*m).begin());
+        std::vector<Index> got(b.j.begin(), b.j.begin() + static_cast<long>(b.n));
+        std::sort(got.begin(), got.end());
+        differ += static_cast<std::size_t>(!eq || got != want[i]);
+        pairs += b.n;
+      }
+      EXPECT_EQ(differ, 0u) << "particles whose stored-list block differs";
+      EXPECT_GT(pairs, 4 * now.size());
+    };
+    same_blocks(ps);  // first evaluation of the build: the grid's rows
+    jiggle(ps, 0.2 * 0.3 * hmax, 3u);
+    ASSERT_FALSE(stored->needs_rebuild(ps, 1));
+    same_blocks(ps);  // second: the lists are built (from the build's positions) and used
+    jiggle(ps, 0.2 * 0.3 * hmax, 4u);
+    ASSERT_FALSE(stored->needs_rebuild(ps, 2));
+    same_blocks(ps);
+    for (double& h : ps.h) h *= 1.02;  // kappa/2 dh = 0.07 skin: the grid still covers it
+    ASSERT_FALSE(stored->needs_rebuild(ps, 3));
+    same_blocks(ps);
+    // Beyond half the skin since the build: a rebuild is due, as for the grid alone.
+    jiggle(ps, 0.3 * 0.3 * hmax, 5u);
+    jiggle(ps, 0.3 * 0.3 * hmax, 6u);
+    if (stored->needs_rebuild(ps, 4)) {
+      rows->build(ps, kKappa);
+      stored->build(ps, kKappa);
+    }
+    same_blocks(ps);
+  }
+}

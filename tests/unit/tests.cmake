@@ -1,0 +1,6 @@
+# Unit tests of plugin internals compile the plugin sources they test (plugins export only
+# their registration, so the classes are not reachable through the libraries).
+target_sources(unit_pair_list_test PRIVATE
+  "${CMAKE_SOURCE_DIR}/plugins/nnps/pair_list.cpp"
+  "${CMAKE_SOURCE_DIR}/plugins/nnps/cell_grid.cpp"
+  "${CMAKE_SOURCE_DIR}/plugins/nnps/skin_guard.cpp")
