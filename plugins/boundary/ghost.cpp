@@ -130,6 +130,7 @@ class GhostWall final : public Boundary {
           Vec x = xi, v{ps.v[0][i], ps.v[1][i], ps.v[2][i]};
           for (int q = 0; q < k; ++q)
             if (mask & (1u << q)) reflect(w[q], w[q].moving ? vw : Vec{0, 0, 0}, x, v);
+          if (no_slip_) v = no_slip_image_velocity(w, k, mask, vw, ps, i);
           ps.copy_particle(slot, i);
           ps.kind[slot] = Kind::ghost;
           for (int a = 0; a < 3; ++a) {
@@ -171,6 +172,27 @@ class GhostWall final : public Boundary {
       x[a] -= 2.0 * d * w.n[a];
       v[a] = no_slip_ ? 2.0 * vw[a] - v[a] : v[a] - 2.0 * vn * w.n[a];
     }
+  }
+
+  // No-slip reflections v -> 2 V_q - v do not commute when the walls of a corner move
+  // differently (a lid over a side wall): composed in one order the corner image of a
+  // particle at the lid's speed U moves at 3U, in the other at -U. The image is the mean
+  // over every order of composition: v_i for an even number of walls (each V_q enters with
+  // + and - equally often), 2 mean(V_q) - v_i for an odd number (the plain mirror for one).
+  static Vec no_slip_image_velocity(const WallPoint* w, int k, unsigned mask, const Vec& vw,
+                                    const ParticleSet& ps, std::size_t i) {
+    int walls = 0;
+    Vec mean{0, 0, 0};
+    for (int q = 0; q < k; ++q)
+      if (mask & (1u << q)) {
+        ++walls;
+        if (w[q].moving)
+          for (int a = 0; a < 3; ++a) mean[a] += vw[a];
+      }
+    Vec v{ps.v[0][i], ps.v[1][i], ps.v[2][i]};
+    if (walls % 2 == 0) return v;
+    for (int a = 0; a < 3; ++a) v[a] = 2.0 * mean[a] / walls - v[a];
+    return v;
   }
 
   // Summation density of particle i over ps (real and ghost particles) from a cell hash.

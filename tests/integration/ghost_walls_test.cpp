@@ -6,7 +6,8 @@
 //   - a free-slip floor conserves the tangential momentum of fluid sliding along it (a
 //     no-slip one does not);
 //   - start-up Couette and Poiseuille flow between no-slip plates follow the analytic series
-//     within 2 % of the peak speed.
+//     within 2 % of the peak speed;
+//   - no-slip corner images under a moving lid do not depend on the order of the mirrors.
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -314,6 +315,31 @@ TEST(GhostWalls, NoSlipPoiseuilleStartUp) {
   std::printf("Poiseuille start-up at t = 0.3 L^2/nu: largest layer error %.2f %% of u_max\n",
               100 * err);
   EXPECT_LT(err, 0.02);
+}
+
+// A lid over side walls (the cavity's corners): the no-slip images of fluid moving with the
+// lid at U are the plain mirrors 2V - v (U under the lid, -U beyond a side wall) and, in the
+// two upper corners, v itself: the mean over both orders of composing the two mirrors, which
+// alone would give 3U or -U.
+TEST(GhostWalls, NoSlipLidCornerImageIsOrderFree) {
+  std::string text = kBox;
+  text.replace(text.find("material: water}"), 16, "material: water, v: [1.0, 0]}");
+  text.replace(text.find("max: [0.1, 0.1]}\noutput"), 16,
+               "max: [0.1, 0.1], slip: no, moving_faces: [ymax], velocity: [1.0, 0]}");
+  CaseRun r(text, "lid_corner");
+  r.sim.evaluate(0.0, 0.0);
+  const auto& ps = r.sim.particles();
+  int corners = 0;
+  for (std::size_t g = ps.n_real; g < ps.size(); ++g) {
+    const bool above = ps.x[1][g] > 0.1, below = ps.x[1][g] < 0;
+    const bool beside = ps.x[0][g] < 0 || ps.x[0][g] > 0.1;
+    double expect = -1.0;                                     // a side wall, the floor
+    if (above && !beside) expect = 1.0;                       // 2U - U under the lid
+    if ((above || below) && beside) expect = 1.0, ++corners;  // corner: v itself
+    EXPECT_DOUBLE_EQ(ps.v[0][g], expect) << "ghost at " << ps.x[0][g] << ", " << ps.x[1][g];
+    EXPECT_DOUBLE_EQ(ps.v[1][g], 0.0);
+  }
+  EXPECT_EQ(corners, 4 * 9);
 }
 
 // Curved walls: fluid in a pipe (a disc in 2D) and around a cylinder; every particle within

@@ -2,9 +2,14 @@
 """Shear-driven cavity: centre-line velocity profiles of an armando CSV snapshot against
 Ghia, Ghia & Shin (1982) (ghia_1982_re100.csv beside this script).
 
-At each published point the SPH velocity is the mean velocity of the fluid particles within
-1.5 dx of it; the error is |SPH - Ghia| / U. Points on the
-walls (coordinate 0 or 1) are skipped. Exit 1 when the largest error exceeds --tol.
+At each published point the SPH velocity is the value there of the least-squares plane
+u = a + b (x - x0) + c (y - y0) through the fluid particles within 1.5 dx of it (their mean
+where fewer than three are found). A plain mean of a disc that the lid or a wall cuts is
+biased where the profile is steep: at Ghia's point y = 0.9766 L the disc lies mostly below
+the point: on Ghia's own profile, sampled at dx = L/40, the mean is up to 0.073 U off (at
+y = 0.9531 L), the plane 0.017 U (the kinks of the piecewise-linear sampled profile;
+validation/selftest/test_compare_scripts.py). The plane is exact for a linear profile. The error is |SPH - Ghia| / U. Points on the walls
+(coordinate 0 or 1) are skipped. Exit 1 when the largest error exceeds --tol.
 
   /usr/bin/python3 validation/cavity/compare_cavity.py OUT/cavity_re100_2d_LAST.csv \
       --U 1 --L 1 --dx 0.025 --tol 0.05 --png cavity.png --json cavity.json
@@ -45,13 +50,33 @@ def read_snapshot(path):
     return pts
 
 
-def average(pts, x, y, radius, comp):
-    s, n = 0.0, 0
-    for p in pts:
-        if math.hypot(p[0] - x, p[1] - y) <= radius:
-            s += p[comp]
-            n += 1
-    return s / n if n else float("nan")
+def local_fit(pts, x, y, radius, comp):
+    """Value at (x, y) of the least-squares plane through the particles within radius."""
+    near = [p for p in pts if math.hypot(p[0] - x, p[1] - y) <= radius]
+    if not near:
+        return float("nan")
+    mean = sum(p[comp] for p in near) / len(near)
+    if len(near) < 3:
+        return mean
+    # Normal equations of u = a + b dx + c dy, solved by Cramer's rule (3 x 3).
+    s = [[0.0] * 3 for _ in range(3)]
+    r = [0.0] * 3
+    for p in near:
+        f = (1.0, p[0] - x, p[1] - y)
+        for i in range(3):
+            r[i] += f[i] * p[comp]
+            for j in range(3):
+                s[i][j] += f[i] * f[j]
+
+    def det(m):
+        return (m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+                - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+                + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]))
+    d = det(s)
+    if abs(d) < 1e-12 * radius ** 4 * len(near) ** 3:  # collinear: no plane
+        return mean
+    m0 = [[r[i], s[i][1], s[i][2]] for i in range(3)]
+    return det(m0) / d
 
 
 def main():
@@ -76,7 +101,7 @@ def main():
             if c <= 0.0 or c >= 1.0:
                 continue
             x, y = (0.5 * a.L, c * a.L) if line == "u" else (c * a.L, 0.5 * a.L)
-            sph = average(pts, x, y, rad, comp) / a.U
+            sph = local_fit(pts, x, y, rad, comp) / a.U
             err = abs(sph - ref)
             worst = max(worst, err)
             out[line].append({"coord": c, "ghia": ref, "sph": sph, "error": err})

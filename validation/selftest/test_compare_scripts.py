@@ -164,5 +164,47 @@ class CompareSedov(unittest.TestCase):
         self.assertEqual(run(script, csv, "--centre", "0.05", "0", *common).returncode, 1)
 
 
+def fake_cavity(path, lid_scale=1.0, dx=0.025):
+    """Ghia's profiles, piecewise linear, on a lattice: u(y) everywhere, v(x) everywhere."""
+    rows = {"u": [], "v": []}
+    with open(os.path.join(VAL, "cavity", "ghia_1982_re100.csv")) as fh:
+        for line in fh:
+            f = line.strip().split(",")
+            if line.startswith("#") or f[0] not in rows:
+                continue
+            rows[f[0]].append((float(f[1]), float(f[2])))
+    gu, gv = sorted(rows["u"]), sorted(rows["v"])
+    c = np.arange(dx / 2, 1.0, dx)
+    X, Y = np.meshgrid(c, c)
+    x, y = X.ravel(), Y.ravel()
+    u = lid_scale * np.interp(y, [p[0] for p in gu], [p[1] for p in gu])
+    v = np.interp(x, [p[0] for p in gv], [p[1] for p in gv])
+    write_csv(path, {"x": x, "y": y, "vx": u, "vy": v, "kind": np.zeros(len(x))})
+
+
+class CompareCavity(unittest.TestCase):
+    def run_compare(self, lid_scale):
+        with tempfile.TemporaryDirectory() as d:
+            snap = os.path.join(d, "cavity.csv")
+            fake_cavity(snap, lid_scale)
+            out = os.path.join(d, "m.json")
+            rc = subprocess.run([PY, os.path.join(VAL, "cavity", "compare_cavity.py"), snap,
+                                 "--dx", "0.025", "--tol", "0.05", "--json", out],
+                                capture_output=True, text=True).returncode
+            return rc, load_json(out)["metrics"]["max_abs_velocity_error"]
+
+    def test_ghia_profile_passes(self):
+        # The local plane reads Ghia's own profile to the kinks of its sampling (0.017 U); a
+        # plain mean over the disc that the lid cuts read it 0.073 U off.
+        rc, err = self.run_compare(1.0)
+        self.assertEqual(rc, 0)
+        self.assertLess(err, 0.02)
+
+    def test_lagging_lid_fails(self):
+        rc, err = self.run_compare(0.9)  # u 10 % low everywhere: 0.084 U under the lid
+        self.assertEqual(rc, 1)
+        self.assertGreater(err, 0.05)
+
+
 if __name__ == "__main__":
     unittest.main(verbosity=2)
