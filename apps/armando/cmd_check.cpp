@@ -11,6 +11,7 @@
 #include "armando/plugin_loader.hpp"
 #include "armando/setup.hpp"
 #include "armando/setup_estimate.hpp"
+#include "armando/writer_fields.hpp"
 #include "cli.hpp"
 #include "commands.hpp"
 
@@ -57,7 +58,9 @@ int cmd_check(int argc, char** argv) {
     check_memory(est, no_memory_check);
     std::vector<std::shared_ptr<Eos>> eos;
     for (const auto& m : c.materials) eos.push_back(build_model<Eos>(c, m.eos, global_registry()));
-    const ParticleSet ps = make_particles(c, eos);
+    ParticleSet ps = make_particles(c, eos);
+    add_model_output_fields(ps, c);
+    check_writer_fields(c, ps);
     if (print)
       std::fputs(c.resolved_yaml().c_str(), stdout);
     else

@@ -1,19 +1,26 @@
-// armando probe SNAPSHOT.h5... (--at X,Y[,Z] | --line A:B:N)... [--step N] [--kernel NAME]
-//                [-o OUT.csv]
+// armando probe SNAPSHOT.h5|SNAPSHOT.csv... (--at X,Y[,Z] | --line A:B:N)... [--step N]
+//                [--kernel NAME] [-o OUT.csv]
 //
-// Sample written hdf5 snapshots as output.probes samples a running case: kernel
+// Sample written hdf5 or csv snapshots as output.probes samples a running case: kernel
 // interpolation of the fluid particles, Shepard-normalised (armando/probes.hpp), with the
 // kernel of the case that wrote the file. One CSV on stdout (or OUT): the probe columns,
-// one row per snapshot and point.
+// one row per snapshot and point. A csv snapshot holds neither the kernel nor the time:
+// --kernel is then required, and the time comes from the run's statistics.csv beside the
+// snapshot when it has the step (nan otherwise).
 #include <yaml-cpp/yaml.h>
 
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "armando/io/atomic_file.hpp"
+#include "armando/io/csv_snapshot.hpp"
 #include "armando/io/particle_file.hpp"
 #include "armando/io/snapshot_info.hpp"
 #include "armando/plugin_loader.hpp"
@@ -27,14 +34,17 @@ namespace {
 
 void print_usage() {
   std::printf(
-      "usage: armando probe SNAPSHOT.h5... (--at X,Y[,Z] | --line X0,Y0[,Z0]:X1,Y1[,Z1]:N)...\n"
-      "                     [--step N] [--kernel NAME] [-o OUT.csv]\n"
-      "Field values at points of written hdf5 snapshots: kernel interpolation of the fluid\n"
-      "particles, Shepard-normalised, as output.probes does during a run.\n"
+      "usage: armando probe SNAPSHOT.h5|SNAPSHOT.csv... (--at X,Y[,Z] |\n"
+      "                     --line X0,Y0[,Z0]:X1,Y1[,Z1]:N)... [--step N] [--kernel NAME]\n"
+      "                     [-o OUT.csv]\n"
+      "Field values at points of written hdf5 or csv snapshots: kernel interpolation of the\n"
+      "fluid particles, Shepard-normalised, as output.probes does during a run. A csv\n"
+      "snapshot needs --kernel and the columns m, rho and h; its time is read from the\n"
+      "statistics.csv beside it (nan when that has no row of the step).\n"
       "  --at X,Y[,Z]      a point [m] (repeat for more)\n"
       "  --line A:B:N      N points from A to B, both included\n"
       "  --step N          only the snapshot of step N (default: every snapshot in the files)\n"
-      "  --kernel NAME     the kernel (default: the one of the case that wrote the file)\n"
+      "  --kernel NAME     the kernel (default for hdf5: the one of the case that wrote the file)\n"
       "  -o OUT.csv        write the CSV there instead of stdout\n"
       "columns: file,step,time,point,x,y,z,weight,rho,p,vx,vy,vz,e,temperature\n");
 }
@@ -65,6 +75,42 @@ std::vector<Point3> parse_line(const std::string& text) {
     throw InputError("--line: N must be a whole number >= 2, got '" + ns + "'");
   return line_points(parse_point(text.substr(0, a), "--line"),
                      parse_point(text.substr(a + 1, b - a - 1), "--line"), n);
+}
+
+bool is_csv(const std::string& file) { return std::filesystem::path(file).extension() == ".csv"; }
+
+// The time of `step` from the statistics.csv of the run folder that holds `snapshot`, or nan.
+double time_of_step(const std::string& snapshot, long step) {
+  const double none = std::numeric_limits<double>::quiet_NaN();
+  std::ifstream in(std::filesystem::path(snapshot).parent_path() / "statistics.csv");
+  std::string line;
+  if (!in || !std::getline(in, line) || line.rfind("step,time,", 0) != 0) return none;
+  while (std::getline(in, line)) {
+    std::istringstream row(line);
+    std::string s, t;
+    if (!std::getline(row, s, ',') || !std::getline(row, t, ',')) continue;
+    long k = -1;
+    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), k);
+    if (ec != std::errc() || end != s.data() + s.size() || k != step) continue;
+    try {
+      return std::stod(t);
+    } catch (const std::exception&) {
+      return none;
+    }
+  }
+  return none;
+}
+
+// A csv snapshot with the columns kernel interpolation needs (the writer's `fields` may
+// have left them out: they then read as zero).
+ParticleSet read_csv_for_probes(const std::string& file) {
+  ParticleSet ps = read_csv_snapshot(file);
+  for (std::size_t i = 0; i < ps.n_real; ++i)
+    if (!(ps.m[i] > 0) || !(ps.rho[i] > 0) || !(ps.h[i] > 0))
+      throw InputError(file + ": particle " + std::to_string(ps.id[i]) +
+                       " has no positive m, rho and h; probing needs those columns (the csv "
+                       "writer's fields: [position, velocity, rho, p, e, m, h, kind])");
+  return ps;
 }
 
 // The kernel the case in the file used, or `name` when given.
@@ -128,12 +174,29 @@ int cmd_probe(int argc, char** argv) {
         files.push_back(a);
       }
     }
-    if (files.empty()) throw InputError("probe: give one or more hdf5 snapshot files");
+    if (files.empty()) throw InputError("probe: give one or more hdf5 or csv snapshot files");
     if (points.empty()) throw InputError("probe: give points with --at X,Y[,Z] or --line A:B:N");
 
     std::string csv = "file," + probe_header() + "\n";
     bool any = false;
     for (const auto& file : files) {
+      if (is_csv(file)) {
+        const long step = step_in_file_name(file);
+        if (only_step >= 0 && step != only_step) continue;
+        if (kernel_name.empty())
+          throw InputError(file +
+                           ": a csv snapshot names no kernel; give --kernel NAME (the "
+                           "case's kernel)");
+        const ParticleSet ps = read_csv_for_probes(file);
+        const auto kernel = kernel_for(SnapshotInfo{}, kernel_name, ps.dim, file);
+        const KernelTable table(*kernel);
+        const auto samples = sample_probes(ps, table, points);
+        const double t = time_of_step(file, step);
+        for (std::size_t k = 0; k < samples.size(); ++k)
+          csv += file + "," + probe_line(std::max(step, 0L), t, k, points[k], samples[k]);
+        any = true;
+        continue;
+      }
       const SnapshotInfo info = read_snapshot_info(file);
       std::vector<SnapshotInfo::Entry> wanted;
       for (const auto& e : info.snapshots)

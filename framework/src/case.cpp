@@ -323,7 +323,10 @@ void fill_case(Case& c, Registry& reg) {
           throw InputError(loc(ws[i]["every"], c.file), "every must be a whole number >= 1");
       }
       if (ws[i].IsMap() && ws[i]["fields"]) {
-        for (const auto& f : ws[i]["fields"]) w.fields.push_back(f.Scalar());
+        for (const auto& f : ws[i]["fields"]) {
+          w.fields.push_back(f.Scalar());
+          w.field_where.push_back(loc(f, c.file));
+        }
       }
       c.writers.push_back(std::move(w));
     }

@@ -26,6 +26,7 @@
 #include "armando/setup_estimate.hpp"
 #include "armando/stress_state.hpp"
 #include "armando/temperature.hpp"
+#include "armando/writer_fields.hpp"
 #include "restart_check.hpp"
 #include "run_diagnostics.hpp"
 
@@ -195,6 +196,7 @@ Simulation::Simulation(const Case& c, Registry& reg, const RunOptions& opt) : ca
   info.case_text = c.resolved_yaml();
   info.materials = c.material_names();
   if (!opt.restart.empty()) info.restart_step = step_;
+  check_writer_fields(c, ps_);
   for (const auto& w : c.writers) {
     ActiveWriter aw;
     aw.writer = build<Writer>(c, w.model, reg);

@@ -54,6 +54,48 @@ TEST(Check, RejectsWhatTheRunRejectsWithTheCaseLine) {
   fs::remove_all(dir);
 }
 
+// A writer's field list is checked before step 0 against the fields the run will have (the
+// models' too: temperature from specific_heat), at the line of the misspelt name.
+TEST(Check, RejectsAnUnknownWriterFieldAtItsLine) {
+  const fs::path dir = fs::temp_directory_path() / "armando_check_writer_fields";
+  fs::remove_all(dir);
+  auto write_case = [&](const std::string& field) {
+    return write_text(dir / "case.yaml", R"(dimension: 2
+time: {dt: 1.0e-6, steps: 1}
+materials:
+  gas: {eos: ideal_gas, rho0: 1, gamma: 1.4, specific_heat: 718}
+particles:
+  - {shape: box, min: [0, 0], max: [0.1, 0.1], dx: 0.02, material: gas, e: 1}
+terms:
+  - {type: pressure}
+output:
+  checkpoint: false
+  writers:
+    - {type: csv, every: 1,
+       fields: [position, )" + field + R"(]}
+)");
+  };
+  const fs::path bad = write_case("pressure");
+  const auto check = run_command(armando_exe() + " check " + bad.string());
+  const auto run = run_command(armando_exe() + " run " + bad.string() + " --output " +
+                               (dir / "out").string() + " --quiet");
+  for (const auto* r : {&check, &run}) {
+    EXPECT_EQ(r->exit_code, 2) << r->out << r->err;
+    EXPECT_NE(r->err.find(bad.string() + ":13:"), std::string::npos) << r->err;
+    EXPECT_NE(r->err.find("'pressure' is not a known field"), std::string::npos) << r->err;
+    EXPECT_NE(r->err.find("known: position"), std::string::npos) << r->err;
+    EXPECT_NE(r->err.find("temperature"), std::string::npos) << r->err;  // listed as valid
+  }
+  EXPECT_FALSE(fs::exists(dir / "out" / "case_000000.csv"));
+  const fs::path good = write_case("temperature");
+  const auto ok = run_command(armando_exe() + " check " + good.string());
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+  const auto ran = run_command(armando_exe() + " run " + good.string() + " --output " +
+                               (dir / "out2").string() + " --quiet");
+  EXPECT_EQ(ran.exit_code, 0) << ran.err;
+  fs::remove_all(dir);
+}
+
 TEST(Describe, LoadsPluginListsCategoriesAndHints) {
   auto r = run_command(armando_exe() + " describe --plugin " + kPlugin + " term/material_term");
   EXPECT_EQ(r.exit_code, 0) << r.err;

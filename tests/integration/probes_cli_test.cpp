@@ -96,6 +96,52 @@ TEST(ProbesCli, UniformGasReadsBackExactlyDuringTheRun) {
   for (std::size_t k = 0; k < 5; ++k) EXPECT_EQ(cli.at(1 + k, "rho"), across.at(10 + k, "rho"));
 }
 
+// A csv snapshot probes as its hdf5 twin does, with the time from the run's statistics.csv;
+// without the kernel or the m, rho, h columns it is bad input.
+TEST(ProbesCli, CsvSnapshotsProbeAsHdf5Does) {
+  const fs::path d = scratch("csv");
+  std::string text = gas_case("");
+  const std::string writers = "  writers: [{type: hdf5, every: 2}]\n";
+  text.replace(text.find(writers), writers.size(),
+               "  writers:\n"
+               "    - {type: hdf5, every: 2}\n"
+               "    - {type: csv, every: 2}\n"
+               "  statistics: {every: 1}\n");
+  text.erase(text.find("  probes:\n"));
+  const fs::path c = write_text(d / "gas.yaml", text);
+  const auto r = run_command("OMP_NUM_THREADS=1 " + armando_exe() + " run " + c.string() +
+                             " --output " + (d / "out").string() + " --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string pts = " --at 0.1,0.1 --line 0.005,0.1:0.1,0.1:4";
+  const auto h5 = run_command(armando_exe() + " probe " + (d / "out" / "gas_000002.h5").string() +
+                              pts + " -o " + (d / "h5.csv").string());
+  const auto cs = run_command(armando_exe() + " probe " + (d / "out" / "gas_000002.csv").string() +
+                              pts + " --kernel cubic_spline -o " + (d / "csv.csv").string());
+  ASSERT_EQ(h5.exit_code, 0) << h5.err;
+  ASSERT_EQ(cs.exit_code, 0) << cs.err;
+  const auto a = read_csv(d / "h5.csv");
+  const auto b = read_csv(d / "csv.csv");
+  ASSERT_EQ(a.rows.size(), 5u);
+  ASSERT_EQ(b.rows.size(), 5u);
+  for (std::size_t k = 0; k < 5; ++k) {
+    EXPECT_EQ(b.at(k, "step"), 2.0);
+    EXPECT_DOUBLE_EQ(b.at(k, "time"), a.at(k, "time")) << k;
+    for (const char* f : {"weight", "rho", "p", "vx", "vy", "e"})
+      EXPECT_NEAR(b.at(k, f), a.at(k, f), 1e-12 * (1 + std::abs(a.at(k, f)))) << f << " " << k;
+  }
+  EXPECT_LT(b.at(1, "rho"), b.at(0, "rho"));  // the edge point sees the rarefaction
+
+  const auto no_kernel =
+      run_command(armando_exe() + " probe " + (d / "out" / "gas_000002.csv").string() + pts);
+  EXPECT_EQ(no_kernel.exit_code, 2);
+  EXPECT_NE(no_kernel.err.find("--kernel"), std::string::npos) << no_kernel.err;
+  const fs::path thin = write_text(d / "thin_000003.csv", "x,y,rho\n0.1,0.1,1\n0.11,0.1,1\n");
+  const auto no_mass =
+      run_command(armando_exe() + " probe " + thin.string() + pts + " --kernel cubic_spline");
+  EXPECT_EQ(no_mass.exit_code, 2);
+  EXPECT_NE(no_mass.err.find("needs those columns"), std::string::npos) << no_mass.err;
+}
+
 TEST(ProbesCli, BadDeclarationsNameFileLineAndKey) {
   struct Bad {
     std::string probe, needle;

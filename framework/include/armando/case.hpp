@@ -33,6 +33,7 @@ struct WriterChoice {
   ModelChoice model;
   long every = 1;
   std::vector<std::string> fields;
+  std::vector<SourceLocation> field_where;  // where the case wrote each of `fields`
 };
 
 struct Case {

@@ -101,20 +101,25 @@ std::vector<std::string> output_field_names(const ParticleSet& ps) {
   return names;
 }
 
+std::string unknown_field_message(const ParticleSet& ps, const std::string& name,
+                                  const std::string& what) {
+  const std::vector<std::string> valid = output_field_names(ps);
+  for (const auto& v : valid)
+    if (v == name) return {};
+  std::string msg = what + ": '" + name + "' is not a known field";
+  const std::string near = nearest_match(name, valid);
+  if (!near.empty()) msg += "; did you mean '" + near + "'?";
+  msg += " known: " + join(valid);
+  return msg;
+}
+
 std::vector<OutputField> select_fields(const ParticleSet& ps, const std::vector<std::string>& names,
                                        const std::string& what) {
   std::vector<OutputField> all = output_fields(ps);
   if (names.empty()) return all;
-  const std::vector<std::string> valid = output_field_names(ps);
   for (const auto& n : names) {
-    bool known = false;
-    for (const auto& v : valid) known = known || v == n;
-    if (known) continue;
-    std::string msg = what + ": '" + n + "' is not a known field";
-    const std::string near = nearest_match(n, valid);
-    if (!near.empty()) msg += "; did you mean '" + near + "'?";
-    msg += " known: " + join(valid);
-    throw InputError(msg);
+    const std::string msg = unknown_field_message(ps, n, what);
+    if (!msg.empty()) throw InputError(msg);
   }
   std::vector<OutputField> chosen;
   for (auto& f : all)

@@ -35,6 +35,10 @@ std::vector<OutputField> output_fields(const ParticleSet& ps);
 std::vector<OutputField> select_fields(const ParticleSet& ps, const std::vector<std::string>& names,
                                        const std::string& what = "output");
 
+// "" when `name` is an output field of `ps`; otherwise the message select_fields throws.
+std::string unknown_field_message(const ParticleSet& ps, const std::string& name,
+                                  const std::string& what);
+
 // Names that select_fields accepts for `ps` (for messages and `armando describe`).
 std::vector<std::string> output_field_names(const ParticleSet& ps);
 
