@@ -120,7 +120,9 @@ output: {checkpoint_every: 20, writers: []}
   const fs::path out = d / "out";
   const pid_t pid = armando::testing::spawn_run(c, out);
   ASSERT_GE(pid, 0);
-  for (int t = 0; t < 600 && !fs::exists(out / "checkpoint_000040.h5"); ++t)
+  // Killed once checkpoint 60 is on disk: the progress lines of steps 40 and 55 were logged
+  // well before (waiting for checkpoint 40 itself raced with the line of step 40).
+  for (int t = 0; t < 600 && !fs::exists(out / "checkpoint_000060.h5"); ++t)
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   kill(pid, SIGKILL);
   int status = 0;
@@ -129,4 +131,5 @@ output: {checkpoint_every: 20, writers: []}
   const std::string log = read_text(out / "armando.log");
   EXPECT_NE(log.find("armando "), std::string::npos) << log;
   EXPECT_NE(log.find("step 40 "), std::string::npos) << log;
+  EXPECT_NE(log.find("step 55 "), std::string::npos) << log;
 }
