@@ -2,29 +2,52 @@
 """Copy a validation report without its runs: index.html, index.md, summary.json and the plots that
 summary.json lists (validation/report/ holds the last full run, committed).
 
-  /usr/bin/python3 validation/publish_report.py validation-report/ validation/report/"""
+  /usr/bin/python3 validation/publish_report.py validation-report/ validation/report/
+
+The copy names no path of the machine that made it: the source tree's root (the folder above
+this script's, or --root) is cut from the commands, so they read `build/bin/armando run
+configs/...` as from a clone's root, and the report folder itself reads `validation-report`."""
+import argparse
 import json
 import os
 import shutil
 import sys
 
+TEXT_FILES = ("index.html", "index.md", "summary.json")
 
-def main(src, dst):
-    with open(os.path.join(src, "summary.json")) as fh:
+
+def relative_text(text, root, report):
+    """`text` with the absolute report folder and source root made relative."""
+    for path, short in ((report, "validation-report"), (root, ".")):
+        path = path.rstrip("/")
+        text = text.replace(path + "/", "" if short == "." else short + "/")
+        text = text.replace(path, short)
+    return text
+
+
+def main(argv):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("src", help="the report folder armando validate wrote")
+    ap.add_argument("dst", help="where the copy goes (replaced)")
+    ap.add_argument("--root", default=os.path.dirname(os.path.dirname(os.path.abspath(__file__))),
+                    help="source tree the report was made from (default: this script's)")
+    a = ap.parse_args(argv)
+    with open(os.path.join(a.src, "summary.json")) as fh:
         doc = json.load(fh)
-    if os.path.isdir(dst):
-        shutil.rmtree(dst)
-    os.makedirs(dst)
-    for name in ("index.html", "index.md", "summary.json"):
-        shutil.copy2(os.path.join(src, name), os.path.join(dst, name))
+    if os.path.isdir(a.dst):
+        shutil.rmtree(a.dst)
+    os.makedirs(a.dst)
+    for name in TEXT_FILES:
+        with open(os.path.join(a.src, name)) as fh:
+            text = fh.read()
+        with open(os.path.join(a.dst, name), "w") as fh:
+            fh.write(relative_text(text, os.path.abspath(a.root), os.path.abspath(a.src)))
     for case in doc["cases"]:
         for p in case.get("plots", []):
-            os.makedirs(os.path.join(dst, os.path.dirname(p)), exist_ok=True)
-            shutil.copy2(os.path.join(src, p), os.path.join(dst, p))
+            os.makedirs(os.path.join(a.dst, os.path.dirname(p)), exist_ok=True)
+            shutil.copy2(os.path.join(a.src, p), os.path.join(a.dst, p))
     return 0
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 3:
-        sys.exit("usage: publish_report.py REPORT_DIR DEST_DIR")
-    sys.exit(main(sys.argv[1], sys.argv[2]))
+    sys.exit(main(sys.argv[1:]))
