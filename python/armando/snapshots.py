@@ -40,15 +40,23 @@ class Snapshot:
         self.units = units or {}
         self.materials = list(materials or [])
 
+    def _key(self, name):
+        """`name`, or the one field that matches it ignoring case (a csv snapshot's names are
+        lower-cased, an hdf5 one keeps the writer's: S_xx is s_xx in both), or None."""
+        if name in self.fields:
+            return name
+        match = [k for k in self.fields if k.lower() == name.lower()]
+        return match[0] if len(match) == 1 else None
+
     def __getitem__(self, name):
-        try:
-            return self.fields[name]
-        except KeyError:
+        key = self._key(name)
+        if key is None:
             raise SnapshotError("%s (step %d) has no field '%s'; fields: %s"
                                 % (self.path, self.step, name, ", ".join(sorted(self.fields))))
+        return self.fields[key]
 
     def __contains__(self, name):
-        return name in self.fields
+        return self._key(name) is not None
 
     def names(self):
         return sorted(self.fields)

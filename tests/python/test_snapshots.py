@@ -101,6 +101,19 @@ class Snapshots(unittest.TestCase):
         self.assertAlmostEqual(t["mass"][-1], s["m"].sum(), delta=1e-15)
         self.assertAlmostEqual(t["temperature_max"][-1], s["temperature"].max(), delta=1e-9)
 
+    def test_field_names_match_across_formats_ignoring_case(self):
+        # The csv reader lower-cases its header, hdf5 keeps the writer's names: a field is
+        # found by either spelling in both (S_xx of a solid is s_xx in a csv file).
+        h = snapshots.load(os.path.join(self.out, "box_000006.h5"))
+        c = snapshots.load(os.path.join(self.out, "box_000006.csv"))
+        h.fields["S_xx"] = h["p"]
+        c.fields["s_xx"] = c["p"]
+        for snap in (h, c):
+            self.assertIn("S_xx", snap)
+            self.assertIn("s_xx", snap)
+            np.testing.assert_array_equal(snap["S_XX"], snap["p"])
+        self.assertNotIn("s_yy", h)
+
     def test_missing_field_names_the_fields(self):
         s = snapshots.load(os.path.join(self.out, "box_000000.h5"))
         with self.assertRaises(snapshots.SnapshotError) as e:
