@@ -11,12 +11,14 @@ time is printed for configs/README.md.
 import argparse
 import json
 import os
+import re
 import subprocess
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
-# case: (config, snapshot file of the picture, render options[, --set overrides of the run])
+# case: (config, snapshot file of the picture ("last": the final one), render options[, --set
+# overrides of the run])
 CASES = {
     "drop_impact_2d": ("configs/drop_impact_2d.yaml", "drop_impact_2d_003000.h5",
                        ["--field", "velocity", "--size", "6,3"]),
@@ -28,13 +30,24 @@ CASES = {
     "fluka_spot_3d": ("configs/fluka_spot_3d.yaml", "fluka_spot_3d_000050.csv",
                       ["--field", "e", "--axes", "x,z", "--slice", "0.001", "--size", "4,4.5"]),
     "gas_sphere_3d": ("configs/gas_sphere_3d.yaml", "gas_sphere_001000.csv",
-                      ["--field", "rho", "--axes", "x,y", "--slice", "0.02", "--size", "4.5,4"]),
+                      ["--field", "rho", "--axes", "x,y", "--slice", "0.1", "--size", "4.5,4"]),
     "cavity_liu_2d": ("configs/cavity_liu_2d.yaml", "cavity_liu_2d_003000.csv",
                       ["--field", "velocity", "--size", "4.5,4"]),
+    "copper_plate_impact_1d": ("configs/copper_plate_impact_1d.yaml", "last",
+                               ["--field", "p", "--size", "6,3"]),
     "graphite_disc_heated_2d": ("configs/graphite_disc_heated_2d.yaml",
                                 "graphite_disc_heated_2d_000286.csv",
                                 ["--field", "S_xx", "--size", "4.5,4"]),
 }
+
+
+def last_snapshot(folder):
+    """The snapshot file (<case>_<step>.csv or .h5) of the highest step in `folder`."""
+    found = [(int(m.group(1)), f) for f in os.listdir(folder)
+             for m in [re.search(r"_(\d+)\.(csv|h5)$", f)] if m]
+    if not found:
+        sys.exit(f"gallery.py: no snapshot in {folder}")
+    return max(found)[1]
 
 
 def run(cmd, **kw):
@@ -64,6 +77,8 @@ def main(argv):
         summary = os.path.join(a.work, n + ".json")
         run([a.armando, "run", os.path.join(ROOT, config), "--output", out, "--overwrite",
              "--quiet", "--summary-json", summary] + sets, env=env)
+        if snapshot == "last":  # an adaptive-dt case: its final snapshot, whatever its step
+            snapshot = last_snapshot(out)
         png = os.path.join(a.pictures, n + ".png")
         run(["/usr/bin/python3", os.path.join(ROOT, "scripts", "render.py"),
              os.path.join(out, snapshot), "--dpi", "80", "-o", png] + render)

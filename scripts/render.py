@@ -67,6 +67,9 @@ def main(argv=None):
         third = [k for k in range(3) if names[k] not in axes][0]
         mid = 0.5 * (pos[:, third].min() + pos[:, third].max())
         keep = np.abs(pos[:, third] - mid) <= a.slice
+        if not keep.any():
+            fail("no particle within --slice %g of the middle %s = %g; widen the slice"
+                 % (a.slice, names[third], mid))
     try:
         w, h = (float(v) for v in a.size.split(","))
     except ValueError:

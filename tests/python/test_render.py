@@ -1,6 +1,6 @@
 """scripts/render.py writes a PNG of a snapshot's field without a display (DISPLAY unset):
 a real PNG (signature, size) whose picture is not blank, and bad input exits 2 naming the
-valid fields.
+valid fields (or asking for a wider slice when the slice holds no particle).
 
 usage: /usr/bin/python3 test_render.py ARMANDO_EXE SOURCE_DIR SCRATCH_DIR"""
 import os
@@ -53,4 +53,11 @@ bad = subprocess.run(render + [os.path.join(out, "blob_000002.h5"), "--field", "
                      env=env, capture_output=True, text=True)
 assert bad.returncode == 2, bad.returncode
 assert "rho" in bad.stderr and "fields:" in bad.stderr, bad.stderr
+# A slice that holds no particle is refused, not drawn as an empty picture.
+empty = subprocess.run(render + [os.path.join(out, "blob_000002.h5"), "--slice", "1e-9", "-o",
+                                 os.path.join(SCRATCH, "empty.png")],
+                       env=env, capture_output=True, text=True)
+assert empty.returncode == 2, empty.returncode
+assert "widen the slice" in empty.stderr, empty.stderr
+assert not os.path.exists(os.path.join(SCRATCH, "empty.png"))
 print("ok: %s, %d bytes" % (png, len(data)))
