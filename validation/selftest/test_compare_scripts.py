@@ -206,5 +206,33 @@ class CompareCavity(unittest.TestCase):
         self.assertGreater(err, 0.05)
 
 
+class ProbePressure(unittest.TestCase):
+    """The noise measure: a column's ringing (amplitude 3500 Pa, period 0.053 s) plus white
+    noise of rms 20 Pa, sampled every 4e-4 s, reads 20 Pa; the ringing alone about 1 Pa."""
+
+    def noise(self, sigma):
+        with tempfile.TemporaryDirectory() as d:
+            t = np.arange(0, 0.4, 4e-4)
+            rng = np.random.default_rng(3)
+            p = 3826 - 3500 * np.cos(2 * np.pi * t / 0.053) + sigma * rng.standard_normal(len(t))
+            with open(os.path.join(d, "probe_floor.csv"), "w") as fh:
+                fh.write("step,time,point,x,y,z,weight,rho,p,vx,vy,vz,e,temperature\n")
+                for k in range(len(t)):
+                    fh.write(f"{5 * k},{t[k]},0,0.1,0.01,0,1,1000,{p[k]},0,0,0,0,nan\n")
+            out = subprocess.run([PY, os.path.join(VAL, "dam_break", "probe_pressure.py"),
+                                  f"run={d}", "--p-ref", "3826", "--from", "0.1", "--to", "0.4"],
+                                 capture_output=True, text=True, check=True).stdout
+            return float(out.split("noise (rms high-pass)")[1].split("Pa")[0])
+
+    def test_white_noise_is_measured(self):
+        # The quadratic fit over 25 samples absorbs 3/25 of the variance: sqrt(0.88) sigma.
+        self.assertAlmostEqual(self.noise(20.0), 20.0 * 0.94, delta=2.0)
+
+    def test_ringing_is_not_noise(self):
+        # What the fit leaves of the ringing: 1.1 Pa (0.03 % of p_ref), under the 5.4 Pa the
+        # quietest measured run shows (docs/kernels-and-density.md).
+        self.assertLess(self.noise(0.0), 2.0)
+
+
 if __name__ == "__main__":
     unittest.main(verbosity=2)
