@@ -465,3 +465,32 @@ cases:
       wide; a fluid model would be 29 % slow. The hoop stress of the undamped disc rings
       about the quasi-static value, so it is recorded, not checked.
     quick: false                    # 286 steps of 11,304 particles: the full suite only
+
+  - name: oscillating_plate_2d
+    description: >
+      Gray, Monaghan & Swift (2001) oscillating plate (issue 17): a 2D plane-strain elastic
+      cantilever, L 0.2 m, H 0.02 m (10 particles across, 1,040 with the clamp), clamped by
+      fixed wall particles, started in its first bending mode (V_f 0.01); stress term with
+      artificial stress 0.3 and both Bonet-Lok corrections. Period from the kinetic energy's
+      turning points against thin-plate theory, T = 2 pi/omega = 0.2541 s; stable for 5
+      periods.
+    config: configs/oscillating_plate_2d.yaml
+    snapshot: "*_160000.csv"
+    compare: validation/plate/compare_plate.py
+    args: ["{out}/probe_root.csv", "{out}/statistics.csv", "--max-period-error", "0.05",
+           "--min-periods", "5", "--json", "{json}", "--plot", "{plot}",
+           "--case", "oscillating_plate_2d"]
+    tolerance: >-
+      5 % on the period (the issue's): the thin-plate frequency neglects shear and rotary
+      inertia (Timoshenko corrections of order (H/L)^2 = 1 %) and the amplitude (tip 0.023 m,
+      a tenth of L: geometric stiffening below 1 %), and the fixed-particle clamp's face is
+      blurred over a kernel radius. Stability: 5 full periods and the last kinetic-energy
+      peak within 0.3-1.1 of the first (the artificial viscosity damps the plate; a plate torn
+      by the tensile instability loses its bending energy, a blown-up one gains).
+    expected: fail
+    known_issue: >-
+      Not validated: the SPH plate is too soft. Measured over the first period: +13.7 % with
+      10 particles across and both corrections (+19.9 % plain), +29 % with 5 across; about
+      first order in dx, as if the clamp sat 2.6 h behind its face (the clamp's depth beyond
+      the kernel changes nothing). validation/plate/README.md.
+    quick: false                    # 160,000 steps: the full suite only

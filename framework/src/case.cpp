@@ -74,6 +74,14 @@ const std::vector<ParamSpec>& region_parameters() {
       ParamSpec::real("mass", "kg", "particle mass; 0 = rho dx^dim").def(0.0).at_least(0.0),
       ParamSpec::real("e", "J/kg", "initial specific internal energy").def(0.0),
       ParamSpec::reals("v", "m/s", "initial velocity").def(std::vector<double>{}),
+      ParamSpec::reals("v_profile_s", "m",
+                       "initial velocity profile: positions s = x . v_profile_axis (increasing); "
+                       "v becomes v f(s), f linear between the points, constant beyond")
+          .def(std::vector<double>{}),
+      ParamSpec::reals("v_profile_f", "", "initial velocity profile: the factor f at each s")
+          .def(std::vector<double>{}),
+      ParamSpec::reals("v_profile_axis", "", "initial velocity profile: the axis s runs along")
+          .def(std::vector<double>{1, 0, 0}),
       ParamSpec::real("temperature_rise", "K", "uniform heating, e += specific_heat * dT").def(0.0),
       ParamSpec::real("heat_peak_e", "J/kg", "Gaussian heating: peak specific energy added")
           .def(0.0),

@@ -8,6 +8,7 @@
 #include "region_shape.hpp"
 #include "setup_checks.hpp"
 #include "setup_external.hpp"
+#include "velocity_profile.hpp"
 
 namespace armando {
 
@@ -140,6 +141,7 @@ ParticleSet make_particles(const Case& c, const std::vector<std::shared_ptr<Eos>
         continue;  // keep the file's energy
       ps.e[i] = e;
     }
+    if (kind == Kind::fluid) apply_velocity_profile(r, dim, first, ps);
   }
   for (std::size_t i = 0; i < ps.size(); ++i) ps.id[i] = i;
   check_particle_setup(c, ps, dx_of_region);
