@@ -489,8 +489,10 @@ cases:
       by the tensile instability loses its bending energy, a blown-up one gains).
     expected: fail
     known_issue: >-
-      Not validated: the SPH plate is too soft. Measured over the first period: +13.7 % with
-      10 particles across and both corrections (+19.9 % plain), +29 % with 5 across; about
-      first order in dx, as if the clamp sat 2.6 h behind its face (the clamp's depth beyond
-      the kernel changes nothing). validation/plate/README.md.
+      Not validated: the SPH plate is too soft. Full run: period +12.1 % (4.5 periods in the
+      5.04 theory periods), and the kinetic-energy peaks grow to 1.35 of the first (the
+      corrected stress rate is not the adjoint of the corrected force). Over the first
+      period: +13.7 % at 10 across (+19.9 % plain), +29 % at 5 across; a plate twice as long
+      is +25 % at 5 across, so it is the bending stiffness, not the clamp.
+      validation/plate/README.md.
     quick: false                    # 160,000 steps: the full suite only
