@@ -95,6 +95,14 @@ const std::vector<ParamSpec>& region_parameters() {
                        "Gaussian heating: if given, distance is measured from this axis "
                        "through heat_centre (a heated core)")
           .def(std::vector<double>{}),
+      ParamSpec::real(
+          "hydrostatic_level", "m",
+          "if given, start at rest in hydrostatic balance below this free-surface "
+          "height (last axis): rho from the EOS at p = p(rho0) + rho0 g (level - height)")
+          .def(0.0),
+      ParamSpec::real("hydrostatic_g", "m/s^2", "gravity for hydrostatic_level (along -last axis)")
+          .def(9.81)
+          .positive(),
       ParamSpec::boolean("exclusive", "skip points that an earlier region already holds").def(true),
       ParamSpec::reals("cut_point", "m",
                        "lattice shapes: a point of a cutting plane; with cut_normal, the "

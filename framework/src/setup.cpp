@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 
+#include "hydrostatic_start.hpp"
 #include "region_shape.hpp"
 #include "setup_checks.hpp"
 #include "setup_external.hpp"
@@ -142,6 +143,9 @@ ParticleSet make_particles(const Case& c, const std::vector<std::shared_ptr<Eos>
       ps.e[i] = e;
     }
     if (kind == Kind::fluid) apply_velocity_profile(r, dim, first, ps);
+    if (r.given("hydrostatic_level"))
+      set_hydrostatic_density(ps, first, ps.size(), *eos[static_cast<std::size_t>(mat)], rho0,
+                              r.real("hydrostatic_level"), r.real("hydrostatic_g"), dim - 1, r);
   }
   for (std::size_t i = 0; i < ps.size(); ++i) ps.id[i] = i;
   check_particle_setup(c, ps, dx_of_region);
