@@ -18,7 +18,8 @@ void set_hydrostatic_density(ParticleSet& ps, std::size_t first, std::size_t las
     for (int k = 0; k < 100 && !done; ++k) {
       eos.state(rho, ps.e[i], p, c);
       const double miss = p - target;
-      done = std::abs(miss) <= 1e-12 * (std::abs(target) + rho0 * c * c * 1e-6);
+      // rho0 c^2 1e-12: the pressure of a 1e-12 relative density change (round-off in rho/rho0 - 1)
+      done = std::abs(miss) <= 1e-12 * (std::abs(target) + rho0 * c * c);
       if (!done) {
         if (!(c > 0) || !std::isfinite(p)) break;
         rho -= miss / (c * c);  // c^2 >= dp/drho at fixed e: the step never overshoots far
