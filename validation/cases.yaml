@@ -274,8 +274,9 @@ cases:
     expected: fail
     known_issue: >-
       At dx = 0.01 (R/dx = 32) the binned peak is 4.51 (75 % of 6; 25 % low): the shell
-      (6 rho0 to 3 rho0 within 0.055 R) is 1.6 kernel supports wide. The deficit falls as
-      dx^0.53 (3.85 at dx 0.02): about dx 0.0025 would reach 5.1 (validation/README.md).
+      (6 rho0 to 3 rho0 within 0.055 R) is 1.6 kernel supports wide. The peak rises with
+      resolution (3.85 at dx 0.02, 4.92 at dx 0.005, measured): the deficit falls as about
+      dx^0.5, so about dx 0.0033 (71,000 particles) would reach 5.1 (validation/README.md).
     quick: false
 
   - name: hugoniot_mercury
