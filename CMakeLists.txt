@@ -17,6 +17,7 @@ set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 option(ARMANDO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ARMANDO_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ARMANDO_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" ON)
+option(ARMANDO_MPI "Distributed runs under mpirun (MPI domain decomposition; docs/mpi.md); ON when MPI is found" ON)
 option(ARMANDO_NATIVE "Tune for this machine (-march=native: AVX-512 neighbour filter, wider pair loops); OFF for binaries that run elsewhere" ON)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
@@ -28,6 +29,15 @@ find_package(yaml-cpp REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(CGAL REQUIRED)
+# MPI is optional: without it (or with -DARMANDO_MPI=OFF) the build is serial and refuses
+# mpirun -np > 1 with a clear message.
+if(ARMANDO_MPI)
+  find_package(MPI COMPONENTS CXX)
+  if(NOT MPI_CXX_FOUND)
+    message(STATUS "MPI not found (Debian: libopenmpi-dev): building without distributed runs")
+    set(ARMANDO_MPI OFF)
+  endif()
+endif()
 
 if(ARMANDO_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

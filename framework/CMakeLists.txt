@@ -15,6 +15,10 @@ target_compile_definitions(armando_framework PRIVATE
   ARMANDO_PLUGIN_INSTALL_SUBDIR="${ARMANDO_PLUGIN_INSTALL_DIR}")
 # yaml-cpp is part of the public interface (Params::from_yaml takes a YAML::Node).
 target_link_libraries(armando_framework PUBLIC yaml-cpp)
+if(ARMANDO_MPI)
+  target_link_libraries(armando_framework PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(armando_framework PRIVATE ARMANDO_HAVE_MPI=1)
+endif()
 armando_warnings(armando_framework)
 set_target_properties(armando_framework PROPERTIES OUTPUT_NAME armando_framework
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})

@@ -101,6 +101,8 @@ int cmd_describe(int argc, char** argv) {
             "--markdown`; do not edit by hand.\n\n## Case sections\n\n");
       show("time", "time stepping (case key time:)", time_parameters());
       show("output", "output folder and checkpoints (case key output:)", output_parameters());
+      show("parallel", "domain decomposition under mpirun (case key parallel:)",
+           parallel_parameters());
       show("output.statistics", "statistics.csv during the run (docs/diagnostics.md)",
            statistics_parameters());
       show("output.probes[]", "one probe, probe_<name>.csv during the run (docs/diagnostics.md)",

@@ -1,5 +1,6 @@
 // armando run CASE.yaml [--output DIR] [--steps N] [--set KEY=VALUE ...] [--summary-json FILE]
 //                       [--restart CHECKPOINT.h5] [--quiet]
+#include <omp.h>
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
@@ -8,11 +9,13 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "armando/case.hpp"
 #include "armando/io/atomic_file.hpp"
+#include "armando/parallel/comm.hpp"
 #include "armando/plugin_loader.hpp"
 #include "armando/run_log.hpp"
 #include "armando/simulation.hpp"
@@ -59,6 +62,31 @@ extern "C" void on_signal(int) {
   ::_exit(1);
 }
 
+// Under mpirun, rank 0 reports what every rank saw alike (bad input: every rank reads the
+// same case and files; the first bad particle, agreed on by all). A failure of one rank is
+// reported by that rank and ends the whole job: the others would wait for it forever.
+int run_guarded(const std::function<int()>& body) {
+  namespace par = armando::parallel;
+  if (!par::distributed()) return guarded(body);
+  const bool speaks = par::rank() == 0;
+  // guarded() prints and maps the exception being handled (rethrown inside it).
+  const auto report = [] { return guarded([]() -> int { throw; }); };
+  try {
+    return body();
+  } catch (const InputError&) {
+    return speaks ? report() : exit_bad_input;
+  } catch (const RunError& e) {
+    if (par::failure_agreed()) return speaks ? report() : exit_run_failed;
+    std::fprintf(stderr, "armando: error on rank %d of %d: %s\n", par::rank(), par::size(),
+                 e.what());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "armando: internal error on rank %d of %d: %s\n", par::rank(), par::size(),
+                 e.what());
+  }
+  std::fflush(stderr);
+  par::abort_all(exit_run_failed);
+}
+
 }  // namespace
 
 int cmd_run(int argc, char** argv) {
@@ -66,7 +94,7 @@ int cmd_run(int argc, char** argv) {
     run_usage();
     return exit_ok;
   }
-  return guarded([&]() -> int {
+  return run_guarded([&]() -> int {
     std::string case_file, output, summary, restart;
     std::vector<std::string> sets;
     long steps = -1;
@@ -114,6 +142,7 @@ int cmd_run(int argc, char** argv) {
     if (case_file.empty()) throw InputError("run: no case file given (armando run CASE.yaml)");
 
     setup_logging(quiet);
+    if (parallel::rank() > 0) spdlog::set_level(spdlog::level::err);  // rank 0 speaks
     Registry& reg = global_registry();
     const Case c = load_case(case_file, sets, reg);
     RunOptions opt;
@@ -128,16 +157,22 @@ int cmd_run(int argc, char** argv) {
     // killing the process.
     std::signal(SIGXFSZ, SIG_IGN);
     Simulation sim(c, reg, opt);
-    open_run_log(sim.output_dir() / c.output.string("log_file"), !restart.empty());
+    const bool speaks = parallel::rank() == 0;
+    if (speaks) open_run_log(sim.output_dir() / c.output.string("log_file"), !restart.empty());
+    const std::size_t particles = sim.global_particles();
     spdlog::info("armando {}: case '{}' ({}D), {} particles, output in {}", version, c.name, c.dim,
-                 sim.particles().n_real, sim.output_dir().string());
+                 particles, sim.output_dir().string());
+    if (parallel::size() > 1)
+      spdlog::info("{} ranks x {} threads, {} particles a rank on average", parallel::size(),
+                   omp_get_max_threads(), particles / static_cast<std::size_t>(parallel::size()));
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
     const RunSummary s = sim.run();
     spdlog::info(
-        "done: {} steps in {:.3f} s, {:.4g} particle-steps/s, {:.4g} pairs/s, "
-        "{:.1f} neighbours, peak memory {:.1f} MiB",
-        s.steps, s.wall_s, s.particle_steps_per_s, s.pairs_per_s, s.mean_neighbours,
+        "done: {} steps in {:.3f} s on {} rank{} x {} thread{}, {:.4g} particle-steps/s, "
+        "{:.4g} pairs/s, {:.1f} neighbours, peak memory {:.1f} MiB",
+        s.steps, s.wall_s, s.ranks, s.ranks == 1 ? "" : "s", s.threads, s.threads == 1 ? "" : "s",
+        s.particle_steps_per_s, s.pairs_per_s, s.mean_neighbours,
         static_cast<double>(s.peak_rss_bytes) / 1048576.0);
     spdlog::info(
         "phases [s]: neighbours {:.3f}, density {:.3f}, eos {:.3f}, forces {:.3f}, "
@@ -152,6 +187,7 @@ int cmd_run(int argc, char** argv) {
     if (s.failed_particles >= 0)
       spdlog::info("failed particles (damage 1): {} of {}", s.failed_particles, s.particles);
     check_run_log();
+    if (!speaks) return exit_ok;
     if (!summary.empty()) write_file_atomic(summary, s.to_json());
     std::printf("output written to %s\n", sim.output_dir().string().c_str());
     return exit_ok;

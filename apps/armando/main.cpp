@@ -3,6 +3,7 @@
 #include <cstring>
 #include <string>
 
+#include "armando/parallel/comm.hpp"
 #include "armando/version.hpp"
 #include "cli.hpp"
 #include "commands.hpp"
@@ -34,7 +35,9 @@ void usage(std::FILE* f) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+namespace {
+
+int dispatch(int argc, char** argv) {
   using namespace armando::app;
   if (argc < 2) {
     usage(stderr);
@@ -66,6 +69,15 @@ int main(int argc, char** argv) {
                       {"validate", cmd_validate},
                       {"probe", cmd_probe},
                       {"convert", cmd_convert}};
+  namespace par = armando::parallel;
+  if (par::size() > 1 && cmd != "run") {
+    if (par::rank() == 0)
+      std::fprintf(stderr,
+                   "armando: error: '%s' runs on one process; only 'run' runs on several ranks "
+                   "(start it without mpirun)\n",
+                   cmd.c_str());
+    return exit_bad_input;
+  }
   for (const auto& s : subs)
     if (cmd == s.name) return s.fn(argc - 1, argv + 1);
   std::string msg = "unknown command '" + cmd + "'";
@@ -75,4 +87,24 @@ int main(int argc, char** argv) {
                "import-legacy, export-legacy, inspect, validate, probe, convert\n",
                msg.c_str());
   return exit_bad_input;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  namespace par = armando::parallel;
+  const int launched = par::launcher_ranks();
+  if (launched > 1 && !par::built_with_mpi()) {
+    // Each of the N processes would run the whole case and write the same files.
+    std::fprintf(stderr,
+                 "armando: error: started as one of %d ranks (mpirun -np %d), but this armando "
+                 "was built without MPI (cmake -DARMANDO_MPI=ON with libopenmpi-dev "
+                 "installed); run it without mpirun, or rebuild\n",
+                 launched, launched);
+    return armando::app::exit_bad_input;
+  }
+  par::init(argc, argv);
+  const int rc = dispatch(argc, argv);
+  par::finalize();
+  return rc;
 }

@@ -43,6 +43,20 @@ const std::vector<ParamSpec>& output_parameters() {
   return s;
 }
 
+const std::vector<ParamSpec>& parallel_parameters() {
+  static const std::vector<ParamSpec> s = {
+      ParamSpec::real("rebalance_threshold", "",
+                      "under mpirun: cut the domain anew when the largest rank holds more than "
+                      "(1 + this) times the mean particle count")
+          .def(0.1)
+          .range(0.0, 100.0),
+      ParamSpec::integer("rebalance_every", "under mpirun: check the balance every N steps")
+          .def(10)
+          .at_least(1),
+  };
+  return s;
+}
+
 const std::vector<ParamSpec>& region_parameters() {
   static const std::vector<ParamSpec> s = {
       ParamSpec::choice("shape", {"box", "cylinder", "sphere", "file", "mesh"},
@@ -153,10 +167,10 @@ void check_file_name(const std::string& name, const YAML::Node& where, const fs:
 }
 
 const std::vector<std::string>& top_level_keys() {
-  static const std::vector<std::string> k = {"name",       "dimension", "plugins",   "kernel",
-                                             "nnps",       "density",   "smoothing", "integrator",
-                                             "time",       "materials", "particles", "terms",
-                                             "boundaries", "sources",   "output",    "description"};
+  static const std::vector<std::string> k = {
+      "name",       "dimension",  "plugins", "kernel",      "nnps",      "density",
+      "smoothing",  "integrator", "time",    "materials",   "particles", "terms",
+      "boundaries", "sources",    "output",  "description", "parallel"};
   return k;
 }
 
@@ -308,6 +322,8 @@ void fill_case(Case& c, Registry& reg) {
     c.materials.push_back(std::move(m));
   }
 
+  c.parallel =
+      Params::from_yaml(root["parallel"], parallel_parameters(), c.file.string(), "parallel");
   const YAML::Node parts = root["particles"];
   if (!parts || !parts.IsSequence() || parts.size() == 0)
     throw InputError(loc(parts ? parts : root, c.file),
@@ -547,6 +563,9 @@ std::string Case::resolved_yaml() const {
   }
   out << YAML::Key << "time" << YAML::Value << YAML::BeginMap;
   emit_params(out, time);
+  out << YAML::EndMap;
+  out << YAML::Key << "parallel" << YAML::Value << YAML::BeginMap;
+  emit_params(out, parallel);
   out << YAML::EndMap;
   out << YAML::Key << "materials" << YAML::Value << YAML::BeginMap;
   for (const auto& m : materials) {

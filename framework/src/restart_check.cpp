@@ -26,7 +26,7 @@ void check_array(const std::filesystem::path& file, const std::string& name,
 // The parts of a resolved case that do not change the physics of a step.
 YAML::Node physics_of(const std::string& text) {
   YAML::Node n = YAML::Clone(YAML::Load(text));
-  for (const char* k : {"name", "description", "output", "plugins"}) n.remove(k);
+  for (const char* k : {"name", "description", "output", "plugins", "parallel"}) n.remove(k);
   if (n["time"])
     for (const char* k : {"steps", "end_time", "print_every"}) n["time"].remove(k);
   return n;

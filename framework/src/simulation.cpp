@@ -19,6 +19,8 @@
 #include "armando/io/output_folder.hpp"
 #include "armando/io/snapshot_restart.hpp"
 #include "armando/pair_sum.hpp"
+#include "armando/parallel/comm.hpp"
+#include "armando/parallel/domain.hpp"
 #include "armando/parallel_errors.hpp"
 #include "armando/progress_line.hpp"
 #include "armando/run_log.hpp"
@@ -104,6 +106,15 @@ Simulation::Simulation(const Case& c, Registry& reg, const RunOptions& opt) : ca
   for (const auto& s : sources_) heating_sources_ += s->adds_heating_power() ? 1 : 0;
   for (const auto& t : terms_) uses_prepass_ = uses_prepass_ || t->needs_prepass();
   if (terms_.empty()) spdlog::warn("the case lists no terms: particles feel no force");
+  domain_ = std::make_unique<parallel::Domain>(
+      parallel::DomainSettings{c.parallel.real("rebalance_threshold"),
+                               c.parallel.integer("rebalance_every")},
+      c.dim);
+  if (domain_->distributed() && uses_prepass_)
+    throw InputError(c.file.string() +
+                     ": a term with a prepass (viscosity, artificial_heat, stress of a solid) "
+                     "does not run on several ranks yet (its prepass values are not "
+                     "exchanged); run this case without mpirun");
 
   // Output folder: option, then case, then out/<name>.
   if (!opt.output_dir.empty())
@@ -119,7 +130,15 @@ Simulation::Simulation(const Case& c, Registry& reg, const RunOptions& opt) : ca
     req.log_file = c.output.string("log_file");
     req.restart = opt.restart;
     req.overwrite = opt.overwrite;
-    folder_ = std::make_unique<OutputFolder>(req);
+    // Rank 0 owns the folder (lock, log, outputs); the others learn whether it could.
+    std::string refused;
+    try {
+      if (parallel::rank() == 0) folder_ = std::make_unique<OutputFolder>(req);
+    } catch (const InputError& e) {
+      refused = e.what();
+    }
+    refused = parallel::broadcast(refused, 0);
+    if (!refused.empty()) throw InputError(refused);
   }
 
   const Params& tp = c.time;
@@ -171,6 +190,13 @@ Simulation::Simulation(const Case& c, Registry& reg, const RunOptions& opt) : ca
     for (auto& b : boundaries_) b->setup(ps_, gc);
     for (auto& s : sources_) s->initialise(ps_);
   }
+  {
+    // Every rank built or read the whole set: keep this rank's share (with the last rates).
+    parallel::Companions comp;
+    for (auto& [name, a] : restored_rates_)
+      if (a.size() == ps_.n_real) comp.push_back(&a);
+    domain_->distribute(ps_, comp);
+  }
   ps_.add_field("heating_power", 1, "W/m^3", false, false);
   if (has_strength_) add_stress_fields(ps_, c.dim);
   integrator_->register_fields(ps_);
@@ -202,7 +228,7 @@ Simulation::Simulation(const Case& c, Registry& reg, const RunOptions& opt) : ca
     aw.writer = build<Writer>(c, w.model, reg);
     aw.every = w.every;
     info.fields = w.fields;
-    aw.writer->open(info);
+    if (parallel::rank() == 0) aw.writer->open(info);  // rank 0 writes the gathered set
     writers_.push_back(aw);
   }
   rates_.resize(ps_.n_real);
@@ -213,12 +239,16 @@ Simulation::Simulation(const Case& c, Registry& reg, const RunOptions& opt) : ca
       rates_.a[k] = restored_rates_[a];
   }
   restored_rates_.clear();
-  if (c.diagnostics.any())
+  if (c.diagnostics.any() && parallel::rank() == 0)
     diagnostics_ = std::make_unique<RunDiagnostics>(c.diagnostics, out_dir_,
                                                     folder_->continues() ? step_ : -1);
 }
 
 Simulation::~Simulation() = default;
+
+std::size_t Simulation::global_particles() const {
+  return static_cast<std::size_t>(parallel::sum_all(static_cast<long>(ps_.n_real)));
+}
 
 void Simulation::update_smoothing(double dt) { smoothing_->update(ps_, rates_, dt); }
 
@@ -230,6 +260,16 @@ void Simulation::evaluate(double t, double dt) {
   for (auto& b : boundaries_) b->make_ghosts(ps_, gc);
   ghost_sum_ += static_cast<double>(ps_.ghosts());
   phases_.boundaries += seconds_since(t0);
+  if (domain_->distributed()) {
+    t0 = Clock::now();
+    if (parallel::max_all(static_cast<long>(ps_.ghosts())) > 0)
+      throw InputError(case_.file.string() +
+                       ": a boundary that makes ghost particles does not run on several ranks "
+                       "yet; use boundary fixed_particles (wall particles) or run without "
+                       "mpirun");
+    domain_->exchange_halo(ps_, table_.support());
+    phases_.exchange += seconds_since(t0);
+  }
 
   t0 = Clock::now();
   if (force_rebuild_ || ps_.ghosts() > 0 || nnps_->needs_rebuild(ps_, step_)) {
@@ -260,6 +300,7 @@ void Simulation::evaluate(double t, double dt) {
                    });
     for (std::size_t i = 0; i < n_real; ++i) ps_.rho[i] = rho_new[i];
     for (const auto& b : boundaries_) b->refresh_ghosts(ps_);
+    domain_->refresh_halo(ps_, ps_.rho);  // the next passes read the neighbours' new density
     phases_.density += seconds_since(t0);
   }
 
@@ -387,6 +428,7 @@ double Simulation::choose_dt() {
     StepContext ctx{ps_, table_, eos_raw_, case_.dim, time_, dt_, step_};
     for (const auto& t : terms_) dt_min = std::min(dt_min, t->max_dt(ctx, rates_));
   }
+  dt_min = parallel::min_all(dt_min);
   const double fixed = case_.time.real("dt");
   if (fixed > 0) {
     if (std::isfinite(dt_min) && fixed > dt_min && !warned_cfl_) {
@@ -502,6 +544,9 @@ void Simulation::fail_step(const RunError& e, long failing_step) {
     }
   }
   o << e.what();
+  // A failure only this rank saw: the others wait in the next collective call, so no
+  // gathered post-mortem (the caller ends the job).
+  if (domain_->distributed() && !parallel::failure_agreed()) throw RunError(o.str());
   // Back to the state before the failing step, for a checkpoint that reproduces the failure.
   ps_ = std::move(s.ps);
   rates_.a = std::move(s.a);
@@ -560,14 +605,43 @@ void Simulation::take_step() {
                        (phases_.sources - before.sources);
   phases_.integration += std::max(0.0, total - inner);
   // The power of the step's (last) rate evaluation, as the heating term fed it in.
-  if (heating_sources_) source_energy_ += dt_ * heating_power_total(ps_);
+  if (heating_sources_) source_energy_ += dt_ * parallel::sum_all(heating_power_total(ps_));
   first_step_ = false;
   ++step_;
   time_ += dt_;
   ps_.clear_ghosts();
-  check_state();
+  check_state_everywhere();
   next_dt_ = choose_dt();
   have_next_dt_ = true;
+  if (domain_->distributed()) {
+    t0 = Clock::now();
+    domain_->migrate(ps_, {&rates_.a[0], &rates_.a[1], &rates_.a[2]}, step_);
+    force_rebuild_ = true;
+    phases_.exchange += seconds_since(t0);
+  }
+}
+
+void Simulation::check_state_everywhere() const {
+  if (!domain_->distributed()) {
+    check_state();
+    return;
+  }
+  // Every rank checks its own; all stop at the failing particle of smallest id, with the
+  // words of the rank that holds it.
+  std::uint64_t bad = std::numeric_limits<std::uint64_t>::max();
+  std::string what;
+  try {
+    check_state();
+  } catch (const ParticleError& e) {
+    bad = ps_.id[e.index()];
+    what = "particle " + std::to_string(bad) + ", field " + e.field() + ": " + e.what();
+  }
+  const std::uint64_t first = parallel::min_all(bad);
+  if (first == std::numeric_limits<std::uint64_t>::max()) return;
+  const long holder = parallel::max_all(bad == first ? static_cast<long>(parallel::rank()) : -1L);
+  what = parallel::broadcast(what, static_cast<int>(holder));
+  parallel::note_agreed_failure();
+  throw RunError(what);
 }
 
 Simulation::Totals Simulation::totals() const {
@@ -583,6 +657,11 @@ Simulation::Totals Simulation::totals() const {
     t.kinetic += 0.5 * m * v2;
     t.internal += m * ps_.e[i];
   }
+  if (domain_->distributed()) {
+    double all[6] = {t.mass, t.kinetic, t.internal, t.momentum[0], t.momentum[1], t.momentum[2]};
+    parallel::sum_all(std::span<double>(all, 6));
+    t = Totals{all[0], all[1], all[2], {all[3], all[4], all[5]}};
+  }
   return t;
 }
 
@@ -597,6 +676,17 @@ void Simulation::write_checkpoint(const fs::path& file) const {
   if (have_next_dt_) st.scalars["next_dt"] = next_dt_;
   integrator_->save_state(st.scalars);
   st.scalars["sources.energy"] = source_energy_;
+  if (domain_->distributed()) {
+    // Rank 0 writes all particles in id order: the file a serial run writes.
+    auto& a = const_cast<std::array<std::vector<double>, 3>&>(rates_.a);  // read only
+    std::vector<std::vector<double>> rates;
+    const ParticleSet all = domain_->gather(ps_, {&a[0], &a[1], &a[2]}, &rates);
+    if (parallel::rank() != 0) return;
+    for (int k = 0; k < 3; ++k)
+      st.extra["rates.a" + std::to_string(k)] = rates[static_cast<std::size_t>(k)];
+    armando::write_checkpoint(file, all, st);
+    return;
+  }
   for (int k = 0; k < 3; ++k) st.extra["rates.a" + std::to_string(k)] = rates_.a[k];
   ParticleSet copy = ps_;
   copy.clear_ghosts();
@@ -606,14 +696,33 @@ void Simulation::write_checkpoint(const fs::path& file) const {
 bool Simulation::write_outputs(bool final_frame) {
   auto t0 = Clock::now();
   if (has_temperature(case_.materials)) fill_temperature(ps_, case_.materials, eos_raw_);
+  bool due = case_.diagnostics.any();
+  for (const auto& w : writers_) due = due || step_ % w.every == 0 || final_frame;
+  if (!due) {
+    phases_.output += seconds_since(t0);
+    return false;
+  }
+  // A distributed run gathers the particles on rank 0, which writes them as a serial run.
+  ParticleSet gathered;
+  NeighbourStats nb = last_neighbours_;
+  if (domain_->distributed()) {
+    gathered = domain_->gather(ps_, {}, nullptr);
+    const double n = static_cast<double>(ps_.n_real);
+    double sums[1] = {nb.mean * n};
+    parallel::sum_all(std::span<double>(sums, 1));
+    nb.min = parallel::min_all(nb.min);
+    nb.max = parallel::max_all(nb.max);
+    nb.mean = gathered.n_real ? sums[0] / static_cast<double>(gathered.n_real) : 0.0;
+  }
+  const ParticleSet& out = domain_->distributed() ? gathered : ps_;
+  const bool writes = parallel::rank() == 0;
   bool wrote = false;
   for (auto& w : writers_)
     if (step_ % w.every == 0 || final_frame) {
-      w.writer->write(Frame{ps_, step_, time_});
+      if (writes) w.writer->write(Frame{out, step_, time_});
       wrote = true;
     }
-  if (diagnostics_)
-    diagnostics_->record({ps_, terms_, table_, step_, time_, dt_, last_neighbours_}, final_frame);
+  if (diagnostics_) diagnostics_->record({out, terms_, table_, step_, time_, dt_, nb}, final_frame);
   phases_.output += seconds_since(t0);
   return wrote;
 }
@@ -624,10 +733,13 @@ RunSummary Simulation::run() {
   const long planned = end_step_ >= 0 ? end_step_ - step_ : 0;
   const long print_every =
       print_every_cfg > 0 ? print_every_cfg : std::max<long>(1, planned > 0 ? planned / 20 : 100);
-  const bool tty = isatty(fileno(stderr)) != 0 && !opt_.quiet;
+  // Rank 0 speaks for a distributed run.
+  const bool speaks = parallel::rank() == 0;
+  const bool tty = isatty(fileno(stderr)) != 0 && !opt_.quiet && speaks;
   const long first = step_;
   const bool write_ckpt = case_.output.boolean("checkpoint");
-  folder_->mark();
+  const auto all_particles = static_cast<double>(global_particles());
+  if (folder_) folder_->mark();
 
   if (opt_.restart.empty()) {
     // The step-0 snapshot shows the initial pressure and sound speed, and the first step
@@ -683,7 +795,7 @@ RunSummary Simulation::run() {
       pi.elapsed_s = elapsed;
       pi.remaining_s = done > 0 ? eta : -1.0;
       pi.particle_steps_per_s =
-          elapsed > 0 ? static_cast<double>(ps_.n_real) * static_cast<double>(done) / elapsed : 0.0;
+          elapsed > 0 ? all_particles * static_cast<double>(done) / elapsed : 0.0;
       pi.wrote = wrote_snapshot && wrote_checkpoint ? "snapshot+checkpoint"
                  : wrote_snapshot                   ? "snapshot"
                  : wrote_checkpoint                 ? "checkpoint"
@@ -698,12 +810,14 @@ RunSummary Simulation::run() {
         shown = line.size();
         if (last) std::fprintf(stderr, "\n");
         std::fflush(stderr);
-      } else if (!opt_.quiet) {
+      } else if (!opt_.quiet && speaks) {
         spdlog::info("{}", progress_text(pi));
       }
-      if (tty || opt_.quiet) log_to_file_only("info", progress_text(pi));
+      if ((tty || opt_.quiet) && speaks) log_to_file_only("info", progress_text(pi));
     }
     check_run_log();
+    // A signal may reach the ranks at different steps: all stop at the first that saw one.
+    if (domain_->distributed() && parallel::max_all(g_stop ? 1L : 0L) > 0) g_stop = true;
     if (g_stop) {
       if (write_ckpt)
         spdlog::warn("stop requested: writing a checkpoint at step {}", step_);
@@ -723,9 +837,11 @@ RunSummary Simulation::run() {
   }
 
   RunSummary s;
-  s.particles = ps_.n_real;
+  s.particles = static_cast<std::size_t>(all_particles);
   s.steps = step_ - first;
-  s.wall_s = seconds_since(t_start);
+  s.wall_s = parallel::max_all(seconds_since(t_start));
+  pair_count_ = parallel::sum_all(pair_count_);
+  ghost_sum_ = parallel::sum_all(ghost_sum_);
   s.ghosts =
       evaluations_ ? static_cast<std::size_t>(ghost_sum_ / static_cast<double>(evaluations_)) : 0;
   s.particle_steps_per_s =
@@ -738,12 +854,25 @@ RunSummary Simulation::run() {
   s.pairs_per_s = pair_time > 0 ? pair_count_ / s.wall_s : 0;
   rusage ru{};
   getrusage(RUSAGE_SELF, &ru);
-  s.peak_rss_bytes = ru.ru_maxrss * 1024L;
+  s.peak_rss_bytes = parallel::max_all(ru.ru_maxrss * 1024L);  // of the largest rank
   s.final_time = time_;
   s.source_energy = source_energy_;
   s.heating_sources = heating_sources_;
-  if (has_strength_) s.failed_particles = static_cast<long>(failed_particles(ps_));
+  if (has_strength_)
+    s.failed_particles = parallel::sum_all(static_cast<long>(failed_particles(ps_)));
   s.phases = phases_;
+  s.ranks = parallel::size();
+  s.threads = omp_get_max_threads();
+  {
+    const parallel::DomainStats& d = domain_->stats();
+    s.rebalances = d.rebalances;
+    s.migrated = parallel::sum_all(d.migrated);
+    s.crossed = parallel::sum_all(d.crossed);
+    const double exchanges = static_cast<double>(std::max(1L, d.halo_exchanges));
+    s.halo_per_rank = parallel::sum_all(d.halo_particles) / exchanges / s.ranks;
+    s.bytes_per_rank_step =
+        parallel::sum_all(d.bytes_sent) / static_cast<double>(std::max(1L, s.steps)) / s.ranks;
+  }
   if (g_stop)
     throw RunError("stopped by signal at step " + std::to_string(step_) +
                    (final_checkpoint.empty()
@@ -767,12 +896,18 @@ std::string RunSummary::to_json() const {
     << "  \"pairs_per_s\": " << pairs_per_s << ",\n"
     << "  \"peak_rss_bytes\": " << peak_rss_bytes << ",\n"
     << "  \"final_time\": " << final_time << ",\n"
-    << "  \"source_energy_J\": " << source_energy << ",\n";
+    << "  \"source_energy_J\": " << source_energy << ",\n"
+    << "  \"ranks\": " << ranks << ",\n"
+    << "  \"threads\": " << threads << ",\n"
+    << "  \"parallel\": {\"rebalances\": " << rebalances << ", \"migrated\": " << migrated
+    << ", \"crossed\": " << crossed << ", \"halo_per_rank\": " << halo_per_rank
+    << ", \"bytes_per_rank_step\": " << bytes_per_rank_step << "},\n";
   if (failed_particles >= 0) o << "  \"failed_particles\": " << failed_particles << ",\n";
   o << "  \"phases\": {\"neighbours\": " << phases.neighbours << ", \"density\": " << phases.density
     << ", \"eos\": " << phases.eos << ", \"forces\": " << phases.forces
     << ", \"integration\": " << phases.integration << ", \"boundaries\": " << phases.boundaries
-    << ", \"sources\": " << phases.sources << ", \"output\": " << phases.output << "}\n"
+    << ", \"sources\": " << phases.sources << ", \"output\": " << phases.output
+    << ", \"exchange\": " << phases.exchange << "}\n"
     << "}\n";
   return o.str();
 }

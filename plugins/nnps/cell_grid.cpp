@@ -74,9 +74,27 @@ void CellGrid::build(const ParticleSet& ps, std::size_t count, int dim, const Bo
   }
   edge_ = edge;
   inv_edge_ = 1.0 / edge;
+  // Cells of the whole box; this grid keeps only those its particles occupy (a rank of a
+  // distributed run holds a part of the box), offset so that cell numbers along each axis
+  // are those of the whole box's grid minus `off`.
+  int whole[3] = {1, 1, 1}, off[3] = {0, 0, 0};
+  const double* xs[3] = {ps.x[0].data(), ps.x[1].data(), ps.x[2].data()};
   for (int d = 0; d < 3; ++d) {
     lo_[d] = d < dim ? box.lo[d] : 0.0;
-    n_[d] = d < dim ? static_cast<int>(axis_cells(box.hi[d] - box.lo[d], edge)) : 1;
+    if (d >= dim) {
+      n_[d] = 1;
+      continue;
+    }
+    whole[d] = static_cast<int>(axis_cells(box.hi[d] - box.lo[d], edge));
+    int first = whole[d] - 1, last = 0;
+    for (std::size_t i = 0; i < count; ++i) {
+      const int c = axis_cell(xs[d][i], lo_[d], inv_edge_, whole[d]);
+      first = std::min(first, c);
+      last = std::max(last, c);
+    }
+    if (count == 0) first = last = 0;
+    off[d] = first;
+    n_[d] = last - first + 1;
   }
   const std::size_t ncells = static_cast<std::size_t>(n_[0]) * static_cast<std::size_t>(n_[1]) *
                              static_cast<std::size_t>(n_[2]);
@@ -84,13 +102,13 @@ void CellGrid::build(const ParticleSet& ps, std::size_t count, int dim, const Bo
   cell_.resize(count);
   slot_.resize(count);
   sorted_.resize(count);
-  const double* x = ps.x[0].data();
-  const double* y = ps.x[1].data();
-  const double* z = ps.x[2].data();
+  const double* x = xs[0];
+  const double* y = xs[1];
+  const double* z = xs[2];
   for (std::size_t i = 0; i < count; ++i) {
-    const int cx = axis_cell(x[i], lo_[0], inv_edge_, n_[0]);
-    const int cy = dim_ > 1 ? axis_cell(y[i], lo_[1], inv_edge_, n_[1]) : 0;
-    const int cz = dim_ > 2 ? axis_cell(z[i], lo_[2], inv_edge_, n_[2]) : 0;
+    const int cx = axis_cell(x[i], lo_[0], inv_edge_, whole[0]) - off[0];
+    const int cy = dim_ > 1 ? axis_cell(y[i], lo_[1], inv_edge_, whole[1]) - off[1] : 0;
+    const int cz = dim_ > 2 ? axis_cell(z[i], lo_[2], inv_edge_, whole[2]) - off[2] : 0;
     cell_[i] = static_cast<std::uint32_t>(cx + n_[0] * (cy + n_[1] * cz));
   }
 
@@ -106,6 +124,28 @@ void CellGrid::build(const ParticleSet& ps, std::size_t count, int dim, const Bo
   }
   for (std::size_t c = ncells; c > 0; --c) start_[c] = start_[c - 1];
   start_[0] = 0;
+  order_cells_by_id(ps);
+}
+
+// Within a cell, particles go in id order (ties: index order, a ghost after its source), so
+// a neighbour block lists its particles in an order that depends neither on the memory
+// order (reordering) nor on which rank holds them. Cells hold a few particles: insertion
+// sort, nearly free when the index order is already the id order.
+void CellGrid::order_cells_by_id(const ParticleSet& ps) {
+  const std::uint64_t* id = ps.id.data();
+  Index* s = sorted_.data();
+  const auto before = [id](Index a, Index b) { return id[a] < id[b] || (id[a] == id[b] && a < b); };
+  const std::size_t ncells = cells();
+  for (std::size_t c = 0; c < ncells; ++c) {
+    const std::uint32_t b = start_[c], e = start_[c + 1];
+    for (std::uint32_t k = b + 1; k < e; ++k) {
+      const Index v = s[k];
+      std::uint32_t q = k;
+      for (; q > b && before(v, s[q - 1]); --q) s[q] = s[q - 1];
+      s[q] = v;
+    }
+    for (std::uint32_t k = b; k < e; ++k) slot_[s[k]] = k;
+  }
 }
 
 void CellGrid::gather(std::size_t i, double reach, std::vector<Index>& out) const {

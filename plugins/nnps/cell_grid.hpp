@@ -29,8 +29,10 @@ Box bounding_box(const ParticleSet& ps, std::size_t count, int dim);
 class CellGrid {
  public:
   // Bin particles [0, count) of ps into cells of edge `edge` [m] covering `box` in the first
-  // `dim` axes. When that would make more than `max_cells` cells (sparse or elongated sets)
-  // the edge is enlarged: larger cells only add candidates, never lose a neighbour.
+  // `dim` axes; the particles may fill only part of the box (one rank's share): the cells
+  // are the box's cells they occupy, numbered in the same order. When that would make more than
+  // `max_cells` cells (sparse or elongated sets) the edge is enlarged: larger cells only add
+  // candidates, never lose a neighbour.
   void build(const ParticleSet& ps, std::size_t count, int dim, const Box& box, double edge,
              std::size_t max_cells);
 
@@ -55,10 +57,12 @@ class CellGrid {
   double edge() const { return edge_; }
   std::size_t cells() const { return start_.empty() ? 0 : start_.size() - 1; }
   std::size_t count() const { return cell_.size(); }
-  // Particle indices sorted by cell (row-major), each cell's particles in index order.
+  // Particle indices sorted by cell (row-major), each cell's particles in id order.
   const std::vector<Index>& sorted() const { return sorted_; }
 
  private:
+  void order_cells_by_id(const ParticleSet& ps);
+
   int dim_ = 3;
   int n_[3] = {1, 1, 1};  // cells per axis
   double lo_[3] = {0.0, 0.0, 0.0};

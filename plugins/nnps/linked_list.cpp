@@ -76,15 +76,24 @@ class LinkedList final : public NeighbourSearch {
 
   void build(const ParticleSet& ps, double kappa) override {
     const std::size_t n = ps.size();
-    const double hmax = nnps::max_h(ps, n);
+    // A rank of a distributed run takes the whole run's box, h and count (ps.frame): its
+    // cells are then the serial run's.
+    const bool framed = ps.frame.set;
+    const double hmax = framed ? ps.frame.h_max : nnps::max_h(ps, n);
     guard_.record(ps, kappa, skin_fraction_ * hmax);
     const double support = kappa * hmax + guard_.skin();
-    const nnps::Box box = nnps::bounding_box(ps, n, ps.dim);
+    nnps::Box box = nnps::bounding_box(ps, n, ps.dim);
+    if (framed)
+      for (int d = 0; d < 3; ++d) {
+        box.lo[d] = ps.frame.lo[d];
+        box.hi[d] = ps.frame.hi[d];
+      }
+    const std::size_t total = framed ? ps.frame.count : n;
     // The edge is a hair above support/cells so that a full reach spans exactly that many
     // cells despite the rounding margin in gather(). At most ~8 cells per particle bounds
     // the memory of sparse or elongated sets.
     const double edge = support / cells_per_support_ * (1.0 + 1e-7);
-    grid_.build(ps, n, ps.dim, box, edge, 8 * n + 64);
+    grid_.build(ps, n, ps.dim, box, edge, 8 * total + 64);
     list_.clear();
     evaluations_of_build_ = 0;
     build_h_.clear();

@@ -46,8 +46,9 @@ struct Case {
   ModelChoice kernel, nnps, density, smoothing, integrator;
   std::vector<ModelChoice> terms, boundaries, sources;
   std::vector<MaterialChoice> materials;
-  Params time;    // dt, steps, end_time, cfl, courant, force_factor, print_every
-  Params output;  // dir, checkpoint_every, log_file
+  Params time;      // dt, steps, end_time, cfl, courant, force_factor, print_every
+  Params output;    // dir, checkpoint_every, log_file
+  Params parallel;  // rebalance_threshold, rebalance_every (runs under mpirun)
   std::vector<WriterChoice> writers;
   DiagnosticsChoice diagnostics;  // output.statistics, output.probes
   std::vector<Params> regions;    // particles: entries (resolved)
@@ -71,6 +72,7 @@ Case load_case_text(const std::string& yaml, const std::filesystem::path& dir,
 // Framework-owned parameter tables (for `describe` and docs).
 const std::vector<ParamSpec>& time_parameters();
 const std::vector<ParamSpec>& output_parameters();
+const std::vector<ParamSpec>& parallel_parameters();
 const std::vector<ParamSpec>& region_parameters();
 const std::vector<ParamSpec>& material_parameters();
 

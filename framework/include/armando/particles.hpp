@@ -50,6 +50,16 @@ class ParticleSet {
   std::vector<Kind> kind;
   std::vector<std::uint64_t> id;  // stable particle id, survives reordering
 
+  // In a distributed run, the box, largest h and count of all ranks' particles (ghosts
+  // included, halos not), set before each neighbour search build: every rank's grid then
+  // has the serial run's cells. Unset (serial): a search uses this set's own extent.
+  struct Frame {
+    bool set = false;
+    double lo[3] = {0.0, 0.0, 0.0}, hi[3] = {0.0, 0.0, 0.0};
+    double h_max = 0.0;
+    std::size_t count = 0;
+  } frame;
+
   std::size_t size() const { return rho.size(); }
   std::size_t ghosts() const { return size() - n_real; }
 

@@ -28,7 +28,8 @@ namespace armando {
 // Seconds spent per phase of the step, for the run summary.
 struct PhaseTimes {
   double neighbours = 0, density = 0, eos = 0, forces = 0, integration = 0, boundaries = 0,
-         sources = 0, output = 0;
+         sources = 0, output = 0,
+         exchange = 0;  // halo exchange and migration (distributed runs)
 };
 
 struct RunSummary {
@@ -48,6 +49,15 @@ struct RunSummary {
   // Solids: particles whose damage reached 1 (tensile failure); -1 when no material has
   // strength.
   long failed_particles = -1;
+  int ranks = 1;    // MPI ranks of the run
+  int threads = 1;  // OpenMP threads per rank
+  // Distributed runs: re-cuts of the domain, particles migrated, mean halo particles per rank
+  // and evaluation, and halo + migration bytes sent per rank and step (means over ranks).
+  long rebalances = 0;
+  long migrated = 0;
+  long crossed = 0;  // migrated because they left their subdomain (not by a re-cut)
+  double halo_per_rank = 0;
+  double bytes_per_rank_step = 0;
   PhaseTimes phases;
   std::string to_json() const;
 };
@@ -64,6 +74,9 @@ struct RunOptions {
 
 class OutputFolder;
 class RunDiagnostics;
+namespace parallel {
+class Domain;
+}
 
 class Simulation final : public Driver {
  public:
@@ -76,6 +89,8 @@ class Simulation final : public Driver {
 
   // Driver
   ParticleSet& particles() override { return ps_; }
+  // Real particles on all ranks.
+  std::size_t global_particles() const;
   Rates& rates() override { return rates_; }
   void evaluate(double t, double dt) override;
   bool density_from_rate() const override { return !density_->is_summation(); }
@@ -104,6 +119,7 @@ class Simulation final : public Driver {
   double choose_dt();
   void take_step();
   void check_state() const;
+  void check_state_everywhere() const;  // all ranks agree on the first failing particle
   // Post-mortem: the state at the start of each step is kept; a failing step restores it,
   // writes it as a checkpoint and throws a RunError naming step, particle, field and file.
   struct StepStart;
@@ -164,6 +180,7 @@ class Simulation final : public Driver {
   std::unique_ptr<StepStart> step_start_;
   std::unique_ptr<OutputFolder> folder_;         // locked for the simulation's life
   std::unique_ptr<RunDiagnostics> diagnostics_;  // statistics.csv, probe files
+  std::unique_ptr<parallel::Domain> domain_;     // this rank's share of a distributed run
   NeighbourStats last_neighbours_;               // of the last rate evaluation
 };
 

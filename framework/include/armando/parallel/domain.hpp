@@ -1,0 +1,71 @@
+// Domain decomposition of a distributed run: which rank owns which particles (recursive
+// coordinate bisection, re-cut when the counts drift apart), migration of particles that
+// left their subdomain, the halo of other ranks' particles within the search radius, and
+// gathering the particles on rank 0 for output. With one rank every call is a no-op.
+//
+// The halo follows the owned particles in [n_real, size()) like ghosts, so each particle
+// still sums its own neighbour block (gather); with the neighbour grid aligned to the global
+// frame (ParticleSet::frame) and cells ordered by particle id, the blocks, and so the sums,
+// are those of the serial run.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "armando/parallel/bisection.hpp"
+#include "armando/parallel/particle_record.hpp"
+#include "armando/particles.hpp"
+
+namespace armando::parallel {
+
+struct DomainSettings {
+  double rebalance_threshold = 0.1;  // re-cut when max count > (1 + this) * mean count
+  long rebalance_every = 10;         // steps between balance checks
+};
+
+// Counters for the run summary and the scaling measurements (this rank's).
+struct DomainStats {
+  long rebalances = 0;
+  long migrated = 0;  // particles sent to another rank
+  long crossed = 0;   // of those, sent because they moved out (not by a re-cut)
+  long halo_exchanges = 0;
+  double halo_particles = 0;  // summed over exchanges
+  double bytes_sent = 0;      // halo, refresh and migration payload
+};
+
+class Domain {
+ public:
+  Domain(DomainSettings s, int dim);
+  bool distributed() const { return ranks_ > 1; }
+
+  // Every rank holds the same full set (setup, restart): keep this rank's share.
+  void distribute(ParticleSet& ps, const Companions& comp);
+  // After a step: re-cut when due and unbalanced, then move particles to their owners.
+  void migrate(ParticleSet& ps, const Companions& comp, long step);
+  // Set ps.frame from all ranks' particles and append the halo: every other rank's real
+  // particle within `kappa` times the largest h of this rank's particles.
+  void exchange_halo(ParticleSet& ps, double kappa);
+  // Send `field` (one value per particle) of the particles this rank sent in the last halo
+  // exchange, into the receivers' halo slots: after a pass changed a value neighbours read.
+  void refresh_halo(ParticleSet& ps, std::vector<double>& field);
+  // All real particles on rank 0, in id order (with the companions in `comp_out`); an empty
+  // set elsewhere. Collective.
+  ParticleSet gather(const ParticleSet& ps, const Companions& comp,
+                     std::vector<std::vector<double>>* comp_out) const;
+
+  const DomainStats& stats() const { return stats_; }
+
+ private:
+  void recut(const ParticleSet& ps);
+  void move(ParticleSet& ps, const Companions& comp, bool recut);
+
+  DomainSettings settings_;
+  int dim_ = 3;
+  int rank_ = 0, ranks_ = 1;
+  Bisection cuts_;
+  std::vector<std::vector<Index>> halo_sent_;  // by rank: particles sent in the last exchange
+  std::size_t halo_begin_ = 0;                 // first halo slot
+  DomainStats stats_;
+};
+
+}  // namespace armando::parallel

@@ -1,0 +1,215 @@
+#include "armando/parallel/domain.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include "armando/parallel/comm.hpp"
+
+namespace armando::parallel {
+
+Domain::Domain(DomainSettings s, int dim)
+    : settings_(s), dim_(dim), rank_(parallel::rank()), ranks_(parallel::size()) {}
+
+void Domain::distribute(ParticleSet& ps, const Companions& comp) {
+  if (!distributed()) return;
+  ps.clear_ghosts();
+  // A round-robin share first (no rank keeps more than its part while cutting), then the cut.
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < ps.n_real; ++i) {
+    if (static_cast<int>(i % static_cast<std::size_t>(ranks_)) != rank_) continue;
+    if (k != i) {
+      ps.copy_particle(k, i);
+      for (auto* c : comp)
+        if (i < c->size()) (*c)[k] = (*c)[i];
+    }
+    ++k;
+  }
+  ps.n_real = k;
+  ps.resize(k);
+  for (auto* c : comp) c->resize(k);
+  recut(ps);
+  move(ps, comp, true);
+}
+
+void Domain::recut(const ParticleSet& ps) {
+  cuts_ =
+      Bisection::build({ps.x[0].data(), ps.x[1].data(), ps.x[2].data()}, ps.n_real, dim_, ranks_);
+}
+
+void Domain::migrate(ParticleSet& ps, const Companions& comp, long step) {
+  if (!distributed()) return;
+  ps.clear_ghosts();
+  bool recut_now = false;
+  if (settings_.rebalance_every > 0 && step % settings_.rebalance_every == 0) {
+    const auto n = static_cast<long>(ps.n_real);
+    const long most = max_all(n);
+    const double mean = static_cast<double>(sum_all(n)) / ranks_;
+    if (static_cast<double>(most) > (1.0 + settings_.rebalance_threshold) * mean) {
+      if (rank_ == 0)
+        spdlog::info("step {}: re-balancing the subdomains (largest {} particles, mean {:.1f})",
+                     step, most, mean);
+      recut(ps);
+      ++stats_.rebalances;
+      recut_now = true;
+    }
+  }
+  move(ps, comp, recut_now);
+}
+
+void Domain::move(ParticleSet& ps, const Companions& comp, bool recut) {
+  const std::size_t rec = record_size(ps, comp.size());
+  std::vector<std::vector<double>> send(static_cast<std::size_t>(ranks_));
+  std::size_t k = 0;
+  double p[3];
+  for (std::size_t i = 0; i < ps.n_real; ++i) {
+    for (int d = 0; d < 3; ++d) p[d] = ps.x[d][i];
+    const int to = cuts_.owner(p);
+    if (to != rank_) {
+      pack(ps, i, comp, send[static_cast<std::size_t>(to)]);
+      ++stats_.migrated;
+      if (!recut) ++stats_.crossed;
+      continue;
+    }
+    if (k != i) {
+      ps.copy_particle(k, i);
+      for (auto* c : comp) (*c)[k] = (*c)[i];
+    }
+    ++k;
+  }
+  for (const auto& s : send) stats_.bytes_sent += 8.0 * static_cast<double>(s.size());
+  std::vector<std::size_t> counts;
+  const std::vector<double> in = all_to_all(send, counts);
+  const std::size_t arrived = in.size() / rec;
+  ps.n_real = k + arrived;
+  ps.resize(ps.n_real);
+  for (auto* c : comp) c->resize(ps.n_real);
+  for (std::size_t a = 0; a < arrived; ++a) unpack(ps, k + a, in.data() + a * rec, comp);
+}
+
+void Domain::exchange_halo(ParticleSet& ps, double kappa) {
+  if (!distributed()) return;
+  const std::size_t n = ps.size();
+  // The frame: the box, largest h and count of all ranks' particles, as the serial run's
+  // grid sees them.
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> lo(3, inf), hi(3, -inf);
+  double hmax = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int d = 0; d < dim_; ++d) {
+      lo[static_cast<std::size_t>(d)] = std::min(lo[static_cast<std::size_t>(d)], ps.x[d][i]);
+      hi[static_cast<std::size_t>(d)] = std::max(hi[static_cast<std::size_t>(d)], ps.x[d][i]);
+    }
+    hmax = std::max(hmax, ps.h[i]);
+  }
+  // This rank's own box, before the reductions make lo/hi global.
+  std::vector<double> mine(6);
+  for (int d = 0; d < 3; ++d) {
+    mine[static_cast<std::size_t>(d)] = d < dim_ ? lo[static_cast<std::size_t>(d)] : 0.0;
+    mine[3 + static_cast<std::size_t>(d)] = d < dim_ ? hi[static_cast<std::size_t>(d)] : 0.0;
+  }
+  min_all(lo);
+  max_all(hi);
+  ps.frame.set = true;
+  ps.frame.h_max = max_all(hmax);
+  ps.frame.count = static_cast<std::size_t>(sum_all(static_cast<long>(n)));
+  for (int d = 0; d < 3; ++d) {
+    const bool on = d < dim_ && std::isfinite(lo[static_cast<std::size_t>(d)]);
+    ps.frame.lo[d] = on ? lo[static_cast<std::size_t>(d)] : 0.0;
+    ps.frame.hi[d] = on ? hi[static_cast<std::size_t>(d)] : 0.0;
+  }
+  const std::vector<double> boxes = all_gather(mine);
+
+  // Any neighbour j of a particle i inside rank r's box is within kappa (h_i + h_j)/2 <=
+  // kappa h_max of i, so at most that far from the box. A relative margin covers rounding.
+  const double reach = kappa * ps.frame.h_max * (1.0 + 1e-9);
+  const double reach2 = reach * reach;
+  std::vector<int> near;
+  for (int r = 0; r < ranks_; ++r) {
+    if (r == rank_) continue;
+    const double* b = boxes.data() + 6 * r;
+    bool overlaps = b[0] <= b[3];  // an empty rank has an inverted box
+    for (int d = 0; d < dim_ && overlaps; ++d)
+      overlaps = b[d] - reach <= mine[3 + static_cast<std::size_t>(d)] &&
+                 mine[static_cast<std::size_t>(d)] <= b[3 + d] + reach;
+    if (overlaps) near.push_back(r);
+  }
+  halo_sent_.assign(static_cast<std::size_t>(ranks_), {});
+  std::vector<std::vector<double>> send(static_cast<std::size_t>(ranks_));
+  const Companions none;
+  for (std::size_t i = 0; i < ps.n_real; ++i)
+    for (const int r : near) {
+      const double* b = boxes.data() + 6 * r;
+      double d2 = 0.0;
+      for (int d = 0; d < dim_; ++d) {
+        const double x = ps.x[d][i];
+        const double gap = x < b[d] ? b[d] - x : x > b[3 + d] ? x - b[3 + d] : 0.0;
+        d2 += gap * gap;
+      }
+      if (d2 <= reach2) {
+        halo_sent_[static_cast<std::size_t>(r)].push_back(static_cast<Index>(i));
+        pack(ps, i, none, send[static_cast<std::size_t>(r)]);
+      }
+    }
+  for (const auto& s : send) stats_.bytes_sent += 8.0 * static_cast<double>(s.size());
+  std::vector<std::size_t> counts;
+  const std::vector<double> in = all_to_all(send, counts);
+  const std::size_t rec = record_size(ps, 0);
+  const std::size_t arrived = in.size() / rec;
+  halo_begin_ = n;
+  ps.resize(n + arrived);
+  for (std::size_t a = 0; a < arrived; ++a) unpack(ps, n + a, in.data() + a * rec, none);
+  ++stats_.halo_exchanges;
+  stats_.halo_particles += static_cast<double>(arrived);
+}
+
+void Domain::refresh_halo(ParticleSet& ps, std::vector<double>& field) {
+  if (!distributed()) return;
+  std::vector<std::vector<double>> send(static_cast<std::size_t>(ranks_));
+  for (std::size_t r = 0; r < send.size(); ++r) {
+    for (const Index i : halo_sent_[r]) send[r].push_back(field[i]);
+    stats_.bytes_sent += 8.0 * static_cast<double>(send[r].size());
+  }
+  std::vector<std::size_t> counts;
+  const std::vector<double> in = all_to_all(send, counts);
+  if (halo_begin_ + in.size() != ps.size())
+    throw std::logic_error("Domain::refresh_halo: the halo changed since the exchange");
+  std::copy(in.begin(), in.end(), field.begin() + static_cast<std::ptrdiff_t>(halo_begin_));
+}
+
+ParticleSet Domain::gather(const ParticleSet& ps, const Companions& comp,
+                           std::vector<std::vector<double>>* comp_out) const {
+  std::vector<double> mine;
+  const std::size_t rec = record_size(ps, comp.size());
+  mine.reserve(ps.n_real * rec);
+  for (std::size_t i = 0; i < ps.n_real; ++i) pack(ps, i, comp, mine);
+  const std::vector<double> all = gather_to_root(mine);
+  ParticleSet out = ps;  // the same fields, emptied
+  out.n_real = 0;
+  out.resize(0);
+  out.frame = {};
+  if (rank_ != 0) return out;
+  const std::size_t total = all.size() / rec;
+  out.resize(total);
+  out.n_real = total;
+  std::vector<std::vector<double>> cv(comp.size(), std::vector<double>(total));
+  Companions cp;
+  for (auto& c : cv) cp.push_back(&c);
+  for (std::size_t a = 0; a < total; ++a) unpack(out, a, all.data() + a * rec, cp);
+  // Id order: the layout a serial run writes after setup, whatever the number of ranks.
+  std::vector<Index> perm(total);
+  std::iota(perm.begin(), perm.end(), Index{0});
+  std::sort(perm.begin(), perm.end(), [&](Index a, Index b) { return out.id[a] < out.id[b]; });
+  out.permute(perm);
+  if (comp_out) {
+    comp_out->assign(comp.size(), std::vector<double>(total));
+    for (std::size_t c = 0; c < cv.size(); ++c)
+      for (std::size_t k = 0; k < total; ++k) (*comp_out)[c][k] = cv[c][perm[k]];
+  }
+  return out;
+}
+
+}  // namespace armando::parallel

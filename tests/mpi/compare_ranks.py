@@ -1,0 +1,154 @@
+#!/usr/bin/python3
+"""Run one case serially and under mpirun -np N for each N; compare the final checkpoints
+field by field (particles matched by id) and check the decomposition did its work.
+
+  compare_ranks.py --app ARMANDO --mpirun MPIEXEC --case CASE.yaml --out DIR
+                   [--steps 60] [--ranks 1 2 3 4] [--set KEY=VALUE ...] [--tolerance 0]
+
+Tolerance 0 means bit for bit. With more than one rank the run must have migrated particles
+across subdomains and re-balanced at least once (run summary, --summary-json).
+"""
+import argparse
+import json
+import os
+import subprocess
+import sys
+
+import h5py
+import numpy as np
+
+
+def run(cmd, env=None):
+    r = subprocess.run(cmd, capture_output=True, text=True, env=env)
+    if r.returncode != 0:
+        sys.exit("FAIL: %s\nexit %d\n%s%s" % (" ".join(cmd), r.returncode, r.stdout, r.stderr))
+    return r
+
+
+def final_checkpoint(folder):
+    names = sorted(n for n in os.listdir(folder) if n.startswith("checkpoint_") and n.endswith(".h5"))
+    if not names:
+        sys.exit("FAIL: no checkpoint in " + folder)
+    return os.path.join(folder, names[-1])
+
+
+def load(path):
+    """Every dataset of the checkpoint (per-particle rows in id order) and every attribute
+    (the scalars: step, time, dt, the integrator's state)."""
+    out = {}
+    with h5py.File(path, "r") as f:
+        ids = f["particles/id"][()]
+        order = np.argsort(ids, kind="stable")
+        n = len(ids)
+
+        def visit(name, obj):
+            for k, v in obj.attrs.items():
+                out[name + "@" + k] = v
+            if isinstance(obj, h5py.Dataset):
+                a = obj[()]
+                if a.ndim >= 1 and a.shape[0] == n:
+                    a = a[order]
+                out[name] = a
+        f.visititems(visit)
+        for k, v in f.attrs.items():
+            out["@" + k] = v
+    return out
+
+
+def compare(ref, got, tolerance):
+    """Differences of `got` from `ref` (messages) and the largest relative difference."""
+    diffs, worst = [], 0.0
+    for k, r in ref.items():
+        if k.endswith("@case") or k.endswith("@case_text"):
+            continue
+        if k not in got:
+            diffs.append("%s missing" % k)
+            continue
+        g = got[k]
+        if isinstance(r, np.ndarray) and r.dtype.kind == "f":
+            if r.shape != g.shape:
+                diffs.append("%s shape %s, serial %s" % (k, g.shape, r.shape))
+                continue
+            scale = max(1e-300, float(np.max(np.abs(r)))) if r.size else 1.0
+            diff = float(np.max(np.abs(g - r))) / scale if r.size else 0.0
+            worst = max(worst, diff)
+            if diff > tolerance:
+                diffs.append("%s differs by %.3g (relative to its largest value)" % (k, diff))
+        elif not np.array_equal(np.asarray(r), np.asarray(g)):
+            diffs.append("%s differs" % k)
+    return diffs, worst
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--app", required=True)
+    ap.add_argument("--mpirun", required=True)
+    ap.add_argument("--case", required=True)
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--steps", type=int, default=60)
+    ap.add_argument("--ranks", type=int, nargs="+", default=[1, 2, 3, 4])
+    ap.add_argument("--set", action="append", default=[])
+    ap.add_argument("--tolerance", type=float, default=0.0)
+    ap.add_argument("--restart-from", type=int, default=0,
+                    help="also write a checkpoint at --restart-step with this many ranks and "
+                         "restart it with each of --restart-with (1: without mpirun)")
+    ap.add_argument("--restart-with", type=int, nargs="*", default=[])
+    ap.add_argument("--restart-step", type=int, default=0)
+    a = ap.parse_args()
+    env = dict(os.environ, OMP_NUM_THREADS="1", OMPI_MCA_mpi_yield_when_idle="1",
+               OMPI_MCA_rmaps_base_oversubscribe="1")
+    sets = []
+    for s in a.set:
+        sets += ["--set", s]
+    common = [a.case, "--steps", str(a.steps), "--overwrite", "--quiet"] + sets
+    ref_dir = os.path.join(a.out, "serial")
+    run([a.app, "run"] + common + ["--output", ref_dir,
+                                   "--summary-json", os.path.join(a.out, "serial.json")], env)
+    ref = load(final_checkpoint(ref_dir))
+    failures = []
+    for n in a.ranks:
+        d = os.path.join(a.out, "np%d" % n)
+        summary = os.path.join(a.out, "np%d.json" % n)
+        run([a.mpirun, "--allow-run-as-root", "--oversubscribe", "-np", str(n), a.app, "run"] +
+            common + ["--output", d, "--summary-json", summary], env)
+        s = json.load(open(summary))
+        if s["ranks"] != n:
+            failures.append("np %d: summary says %s ranks" % (n, s["ranks"]))
+        par = s["parallel"]
+        if n > 1 and par["crossed"] <= 0:
+            failures.append("np %d: no particle crossed a subdomain border" % n)
+        if n > 1 and par["rebalances"] < 1:
+            failures.append("np %d: the domain was never re-balanced" % n)
+        diffs, worst = compare(ref, load(final_checkpoint(d)), a.tolerance)
+        failures += ["np %d: %s" % (n, x) for x in diffs]
+        print("np %d: %d datasets, largest relative difference %.3g, crossed %d, re-balanced "
+              "%d, halo %.1f a rank, %.0f bytes a rank and step"
+              % (n, len(ref), worst, par["crossed"], par["rebalances"], par["halo_per_rank"],
+                 par["bytes_per_rank_step"]))
+    if a.restart_from:
+        d = os.path.join(a.out, "written_np%d" % a.restart_from)
+        run([a.mpirun, "--allow-run-as-root", "--oversubscribe", "-np", str(a.restart_from), a.app,
+             "run"] + common + ["--output", d, "--set",
+                                "output.checkpoint_every=%d" % a.restart_step], env)
+        ckpt = os.path.join(d, "checkpoint_%06d.h5" % a.restart_step)
+        for n in a.restart_with:
+            rd = os.path.join(a.out, "restart_np%d_from_np%d" % (n, a.restart_from))
+            cmd = [a.app, "run"] + common + ["--output", rd, "--restart", ckpt]
+            if n > 1:
+                cmd = [a.mpirun, "--allow-run-as-root", "--oversubscribe", "-np", str(n)] + cmd
+            run(cmd, env)
+            diffs, _ = compare(ref, load(final_checkpoint(rd)), 0.0)
+            what = "restart of the np %d checkpoint at step %d on %d rank(s)" % (
+                a.restart_from, a.restart_step, n)
+            failures += ["%s: %s" % (what, x) for x in diffs]
+            if not diffs:
+                print(what + ": equals the uninterrupted serial run bit for bit")
+    if failures:
+        print("\n".join("FAIL: " + f for f in failures))
+        return 1
+    print("OK: np %s equal the serial run (tolerance %g)" % (a.ranks, a.tolerance))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

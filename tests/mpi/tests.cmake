@@ -1,0 +1,45 @@
+# Distributed runs (label mpi): each case serially and under mpirun -np 1, 2, 3, 4
+# (oversubscribed, one thread a rank), compared field by field with the serial run's final
+# checkpoint, bit for bit; particles must cross subdomains and the domain must re-balance.
+# The mercury cylinder is shortened to 4 cm at dx = 2 mm (1,570 particles) and heated along
+# a line across it (heat_axis x), so that the expansion carries particles across the cuts,
+# which run across the cylinder's axis.
+# A checkpoint written on 3 ranks restarts on 2 and on 1 and ends as the uninterrupted run.
+# A build without MPI instead checks that it refuses mpirun's ranks.
+set(_mpi_dir "${CMAKE_CURRENT_LIST_DIR}")
+if(ARMANDO_MPI)
+  set(_cmp /usr/bin/python3 "${_mpi_dir}/compare_ranks.py" --app "$<TARGET_FILE:armando>"
+           --mpirun "${MPIEXEC_EXECUTABLE}")
+  set(_balance --set parallel.rebalance_every=5 --set parallel.rebalance_threshold=0.005
+               --set output.checkpoint=true)
+  add_test(NAME mpi_sod_ranks COMMAND ${_cmp} --case "${CMAKE_SOURCE_DIR}/configs/sod.yaml"
+           --steps 60 --out "${CMAKE_BINARY_DIR}/mpi_tests/sod" ${_balance}
+           --restart-from 3 --restart-with 2 1 --restart-step 30)
+  add_test(NAME mpi_dam_break_slice_ranks COMMAND ${_cmp}
+           --case "${_mpi_dir}/dam_break_slice.yaml" --steps 100
+           --out "${CMAKE_BINARY_DIR}/mpi_tests/dam_break_slice" ${_balance})
+  add_test(NAME mpi_mercury_cylinder_ranks COMMAND ${_cmp}
+           --case "${CMAKE_SOURCE_DIR}/configs/mercury_cylinder_3d.yaml" --steps 60
+           --out "${CMAKE_BINARY_DIR}/mpi_tests/mercury_cylinder" ${_balance}
+           --set particles.0.dx=2.0e-3 --set particles.0.length=0.04
+           "--set=particles.0.heat_centre=[0.0, 0.0, 0.015]"
+           "--set=particles.0.heat_axis=[1.0, 0.0, 0.0]" --set output.writers=[])
+  # A rank killed mid-run (SIGKILL) ends the job, and the newest checkpoint is whole.
+  add_test(NAME mpi_killed_rank_ends_job COMMAND /usr/bin/python3 "${_mpi_dir}/kill_rank.py"
+           --app "$<TARGET_FILE:armando>" --mpirun "${MPIEXEC_EXECUTABLE}"
+           --case "${_mpi_dir}/dam_break_slice.yaml" --out "${CMAKE_BINARY_DIR}/mpi_tests/killed")
+  # Only `run` runs on several ranks; a bad case is reported once, exit 2.
+  add_test(NAME mpi_other_commands_refuse_ranks
+           COMMAND "${MPIEXEC_EXECUTABLE}" --allow-run-as-root --oversubscribe -np 2
+                   $<TARGET_FILE:armando> check "${CMAKE_SOURCE_DIR}/configs/sod.yaml")
+  set_tests_properties(mpi_other_commands_refuse_ranks PROPERTIES WILL_FAIL TRUE)
+  set_tests_properties(mpi_sod_ranks mpi_dam_break_slice_ranks mpi_mercury_cylinder_ranks
+                       mpi_killed_rank_ends_job mpi_other_commands_refuse_ranks
+                       PROPERTIES LABELS mpi TIMEOUT 600 PROCESSORS 2)
+else()
+  add_test(NAME mpi_serial_build_refuses_ranks
+           COMMAND ${CMAKE_COMMAND} -E env OMPI_COMM_WORLD_SIZE=3 $<TARGET_FILE:armando> run
+                   "${CMAKE_SOURCE_DIR}/configs/sod.yaml" --steps 1)
+  set_tests_properties(mpi_serial_build_refuses_ranks PROPERTIES LABELS mpi WILL_FAIL FALSE
+                       PASS_REGULAR_EXPRESSION "built without MPI")
+endif()
