@@ -52,7 +52,6 @@ int dispatch(int argc, char** argv) {
     std::printf("armando %s (plugin ABI %d)\n", armando::version, armando::abi_version);
     return exit_ok;
   }
-  ensure_passive_wait(argv);  // may re-execute this program once
   struct Sub {
     const char* name;
     int (*fn)(int, char**);
@@ -103,6 +102,9 @@ int main(int argc, char** argv) {
                  launched, launched);
     return armando::app::exit_bad_input;
   }
+  // The re-execution for the wait policy comes before MPI starts: a process that re-executes
+  // itself after MPI_Init cannot initialise MPI again.
+  if (argc >= 2) armando::app::ensure_passive_wait(argv);  // may re-execute this program once
   par::init(argc, argv);
   const int rc = dispatch(argc, argv);
   par::finalize();

@@ -8,6 +8,7 @@ non-zero exit and a message naming the lost rank, and the newest checkpoint must
 """
 import argparse
 import os
+import shutil
 import signal
 import subprocess
 import sys
@@ -55,6 +56,7 @@ def main():
            "--set", "output.checkpoint=true", "--set", "output.checkpoint_every=5"]
     for s in a.set:
         cmd += ["--set", s]
+    shutil.rmtree(a.out, ignore_errors=True)  # an earlier run's checkpoints would count
     p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
     deadline = time.time() + 120
     while len(checkpoints(a.out)) < 2:
