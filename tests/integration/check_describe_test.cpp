@@ -1,6 +1,7 @@
 // `armando check` rejects what `run` rejects (it constructs every model), and `describe`
 // loads --plugin libraries, lists a category's models and hints at ARMANDO_PLUGIN_PATH.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <string>
@@ -32,7 +33,8 @@ output: {writers: []}
 }
 
 TEST(Check, RejectsWhatTheRunRejectsWithTheCaseLine) {
-  const fs::path dir = fs::temp_directory_path() / "armando_check_models";
+  const fs::path dir =
+      fs::temp_directory_path() / ("armando_check_models_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   const fs::path bad = case_with_term_material(dir, "water");
   const auto check = run_command(armando_exe() + " check " + bad.string());
@@ -57,7 +59,8 @@ TEST(Check, RejectsWhatTheRunRejectsWithTheCaseLine) {
 // A writer's field list is checked before step 0 against the fields the run will have (the
 // models' too: temperature from specific_heat), at the line of the misspelt name.
 TEST(Check, RejectsAnUnknownWriterFieldAtItsLine) {
-  const fs::path dir = fs::temp_directory_path() / "armando_check_writer_fields";
+  const fs::path dir =
+      fs::temp_directory_path() / ("armando_check_writer_fields_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   auto write_case = [&](const std::string& field) {
     return write_text(dir / "case.yaml", R"(dimension: 2

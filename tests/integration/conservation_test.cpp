@@ -8,6 +8,7 @@
 // at one time and is a second-order diagnostic; the dt / dt/2 comparison checks exactly that.
 // (Measured: leap-frog 7.06e-6 at dt = 5e-4, 1.79e-6 at dt/2, ratio 3.95.)
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -42,8 +43,9 @@ Drift run_sphere(const std::string& integrator, double t_end, long steps) {
   armando::Registry& reg = armando::global_registry();
   const armando::Case c = armando::load_case(cfg, sets, reg);
   armando::RunOptions opt;
-  opt.output_dir = fs::temp_directory_path() /
-                   ("armando_conservation_" + integrator + "_" + std::to_string(steps));
+  opt.output_dir =
+      fs::temp_directory_path() / ("armando_conservation_" + integrator + "_" +
+                                   std::to_string(steps) + "_" + std::to_string(::getpid()));
   opt.quiet = true;
   armando::Simulation sim(c, reg, opt);
 

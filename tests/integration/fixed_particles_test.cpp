@@ -4,6 +4,7 @@
 // crosses the floor -- and the walls' density never falls below its rest value.
 #include <gtest/gtest.h>
 #include <omp.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -57,7 +58,8 @@ TEST(FixedParticles, WaterColumnStaysHydrostatic) {
   armando::Registry& reg = armando::global_registry();
   const armando::Case c = armando::load_case_text(kCase, fs::temp_directory_path(), {}, reg);
   armando::RunOptions opt;
-  opt.output_dir = fs::temp_directory_path() / "armando_fixed_particles_column";
+  opt.output_dir =
+      fs::temp_directory_path() / ("armando_fixed_particles_column_" + std::to_string(::getpid()));
   opt.quiet = true;
   armando::Simulation sim(c, reg, opt);
   const auto& ps = sim.particles();
@@ -120,7 +122,8 @@ TEST(FixedParticles, UnknownMaterialIsAnInputError) {
       {
         const armando::Case c = armando::load_case_text(text, fs::temp_directory_path(), {}, reg);
         armando::RunOptions opt;
-        opt.output_dir = fs::temp_directory_path() / "armando_fixed_particles_bad";
+        opt.output_dir = fs::temp_directory_path() /
+                         ("armando_fixed_particles_bad_" + std::to_string(::getpid()));
         opt.quiet = true;
         armando::Simulation sim(c, reg, opt);
       },
@@ -152,7 +155,8 @@ TEST(FixedParticles, LidFollowsItsMotion) {
   text.insert(text.find("terms:"), region);
   const armando::Case c = armando::load_case_text(text, fs::temp_directory_path(), {}, reg);
   armando::RunOptions opt;
-  opt.output_dir = fs::temp_directory_path() / "armando_fixed_particles_lid";
+  opt.output_dir =
+      fs::temp_directory_path() / ("armando_fixed_particles_lid_" + std::to_string(::getpid()));
   fs::remove_all(opt.output_dir);
   opt.quiet = true;
   armando::Simulation sim(c, reg, opt);

@@ -4,6 +4,7 @@
 // summation density the run computes is uniform within 0.5 % everywhere in the disc.
 #include <gtest/gtest.h>
 #include <omp.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -44,7 +45,7 @@ std::pair<double, double> density_spread(const std::string& regularise) {
   armando::Registry& reg = armando::global_registry();
   const armando::Case c = armando::load_case_text(text, fs::temp_directory_path(), {}, reg);
   armando::RunOptions opt;
-  opt.output_dir = fs::temp_directory_path() / "armando_ghost_pipe";
+  opt.output_dir = fs::temp_directory_path() / ("armando_ghost_pipe_" + std::to_string(::getpid()));
   fs::remove_all(opt.output_dir);
   opt.quiet = true;
   armando::Simulation sim(c, reg, opt);

@@ -1,9 +1,11 @@
 // Plugin loading: every error the loader can give, and a plugin built out of tree with
 // find_package(armando), loaded by path and selected by name from a case.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
+#include <string>
 
 #include "armando/error.hpp"
 #include "armando/kernel.hpp"
@@ -92,7 +94,8 @@ TEST(OutOfTreePlugin, BuildsLoadsAndRunsByName) {
   ASSERT_TRUE(fs::exists(lib)) << lib;
 
   // Loaded by path and selected by name from a case.
-  const fs::path dir = fs::temp_directory_path() / "armando_oot_plugin";
+  const fs::path dir =
+      fs::temp_directory_path() / ("armando_oot_plugin_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   const fs::path case_file = write_text(dir / "tait.yaml", R"(
 name: tait_column
@@ -138,7 +141,8 @@ TEST(OutOfTreePlugin, OneLibraryByTwoRoutesLoadsOnce) {
   // A build folder of its own: ctest runs the tests of this file in parallel processes.
   const fs::path lib = build_example("tait_eos_twice");
   ASSERT_TRUE(fs::exists(lib)) << lib;
-  const fs::path dir = fs::temp_directory_path() / "armando_oot_twice";
+  const fs::path dir =
+      fs::temp_directory_path() / ("armando_oot_twice_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   fs::create_symlink(lib, dir / "libtait_link.so");
@@ -226,7 +230,8 @@ TEST(OutOfTreePlugin, WendlandKernelExampleIsNormalisedAndRuns) {
       error_of([&] { reg.create<armando::Kernel>("wendland_c2_example", armando::Params{}, one); });
   EXPECT_NE(msg.find("dimension 1 is not supported (2 or 3)"), std::string::npos) << msg;
 
-  const fs::path run_dir = fs::temp_directory_path() / "armando_oot_kernel";
+  const fs::path run_dir =
+      fs::temp_directory_path() / ("armando_oot_kernel_" + std::to_string(::getpid()));
   fs::remove_all(run_dir);
   const fs::path case_file = write_text(run_dir / "wendland.yaml", R"(
 dimension: 2

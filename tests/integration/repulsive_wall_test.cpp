@@ -6,6 +6,7 @@
 // terms: only the wall force acts.
 #include <gtest/gtest.h>
 #include <omp.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -67,7 +68,8 @@ void bounce(const std::string& walls, const std::string& boundary, double expect
   armando::Registry& reg = armando::global_registry();
   const armando::Case c = armando::load_case_text(text, fs::temp_directory_path(), {}, reg);
   armando::RunOptions opt;
-  opt.output_dir = fs::temp_directory_path() / "armando_repulsive_bounce";
+  opt.output_dir =
+      fs::temp_directory_path() / ("armando_repulsive_bounce_" + std::to_string(::getpid()));
   fs::remove_all(opt.output_dir);
   opt.quiet = true;
   armando::Simulation sim(c, reg, opt);
@@ -116,7 +118,8 @@ TEST(RepulsiveWall, ExponentsMustBeOrdered) {
   armando::Registry& reg = armando::global_registry();
   const armando::Case c = armando::load_case_text(text, fs::temp_directory_path(), {}, reg);
   armando::RunOptions opt;
-  opt.output_dir = fs::temp_directory_path() / "armando_repulsive_bad";
+  opt.output_dir =
+      fs::temp_directory_path() / ("armando_repulsive_bad_" + std::to_string(::getpid()));
   opt.quiet = true;
   EXPECT_THROW(armando::Simulation(c, reg, opt), armando::InputError);
 }

@@ -1,10 +1,12 @@
 // Initial particles from `particles:` regions: lattices, unions, meshes, particle files and
 // per-region initial fields.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
 #include <numbers>
+#include <string>
 
 #include "armando/case.hpp"
 #include "armando/geometry/read_mesh.hpp"
@@ -123,7 +125,8 @@ TEST(Regions, MeshRegionFillsTheMeshVolume) {
 TEST(Regions, ParticleFileRegionReadsWhatSprayWrote) {
   const std::string cube = built_mesh("unit_cube_free");
   if (cube.empty()) GTEST_SKIP() << "no test meshes in " << ARMANDO_TEST_MESHES << " (no gmsh)";
-  const auto dir = std::filesystem::temp_directory_path() / "armando_regions_file";
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("armando_regions_file_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const auto h5 = dir / "cube.h5";
   const auto r =
