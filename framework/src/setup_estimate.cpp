@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <limits>
 
@@ -58,6 +59,63 @@ double read_number(const std::string& path) {
   }
 }
 
+}  // namespace
+
+SetupEstimate estimate_setup(const Case& c) {
+  SetupEstimate e;
+  for (const auto& r : c.regions) {
+    const double n = region_count(c, r);
+    e.region_particles.push_back(n);
+    e.particles += n;
+  }
+  e.bytes = estimate_base_bytes + estimate_bytes_per_particle * e.particles;
+  e.available_bytes = available_memory_bytes();
+  return e;
+}
+
+double node_memory_bytes() {
+  if (const char* v = std::getenv("ARMANDO_NODE_MEMORY"); v != nullptr && *v != '\0') {
+    char* end = nullptr;
+    const double n = std::strtod(v, &end);
+    const std::string unit = end;
+    const std::string units = "KMGT";
+    double scale = 1.0;
+    if (unit.size() == 1 && units.find(unit[0]) != std::string::npos)
+      scale = std::pow(1024.0, 1.0 + static_cast<double>(units.find(unit[0])));
+    else if (!unit.empty())
+      scale = -1.0;
+    if (end == v || !(n > 0) || !std::isfinite(n) || scale < 0)
+      throw InputError(std::string("ARMANDO_NODE_MEMORY=") + v +
+                       ": expected a size in bytes, optionally with K, M, G or T (1024^k)");
+    return n * scale;
+  }
+  double best = std::numeric_limits<double>::infinity();
+  {
+    std::ifstream in("/proc/meminfo");
+    std::string key;
+    double kib = 0;
+    std::string unit;
+    while (in >> key >> kib >> unit)
+      if (key == "MemAvailable:") best = std::min(best, kib * 1024.0);
+  }
+  const double limit = read_number("/sys/fs/cgroup/memory.max");
+  if (limit > 0) best = std::min(best, limit - read_number("/sys/fs/cgroup/memory.current"));
+  return std::isfinite(best) ? std::max(best, 0.0) : 0.0;
+}
+
+double process_memory_limit() {
+  rlimit rl{};
+  if (getrlimit(RLIMIT_AS, &rl) == 0 && rl.rlim_cur != RLIM_INFINITY)
+    return static_cast<double>(rl.rlim_cur);
+  return 0.0;
+}
+
+double available_memory_bytes() {
+  const double node = node_memory_bytes(), process = process_memory_limit();
+  if (node > 0 && process > 0) return std::min(node, process);
+  return std::max(node, process);
+}
+
 std::string human_bytes(double b) {
   const char* unit[] = {"B", "KiB", "MiB", "GiB", "TiB", "PiB", "EiB"};
   int u = 0;
@@ -79,45 +137,13 @@ std::string human_count(double n) {
   return buf;
 }
 
-}  // namespace
-
-SetupEstimate estimate_setup(const Case& c) {
-  SetupEstimate e;
-  for (const auto& r : c.regions) {
-    const double n = region_count(c, r);
-    e.region_particles.push_back(n);
-    e.particles += n;
-  }
-  e.bytes = estimate_base_bytes + estimate_bytes_per_particle * e.particles;
-  e.available_bytes = available_memory_bytes();
-  return e;
-}
-
-double available_memory_bytes() {
-  double best = std::numeric_limits<double>::infinity();
-  {
-    std::ifstream in("/proc/meminfo");
-    std::string key;
-    double kib = 0;
-    std::string unit;
-    while (in >> key >> kib >> unit)
-      if (key == "MemAvailable:") best = std::min(best, kib * 1024.0);
-  }
-  const double limit = read_number("/sys/fs/cgroup/memory.max");
-  if (limit > 0) best = std::min(best, limit - read_number("/sys/fs/cgroup/memory.current"));
-  rlimit rl{};
-  if (getrlimit(RLIMIT_AS, &rl) == 0 && rl.rlim_cur != RLIM_INFINITY)
-    best = std::min(best, static_cast<double>(rl.rlim_cur));
-  return std::isfinite(best) ? std::max(best, 0.0) : 0.0;
-}
-
 void check_memory(const SetupEstimate& e, bool allow) {
   if (allow || e.available_bytes <= 0 || e.bytes <= e.available_bytes) return;
   throw InputError("the case needs about " + human_bytes(e.bytes) + " for " +
                    human_count(e.particles) + " particles but only " +
                    human_bytes(e.available_bytes) +
-                   " of memory are available; coarsen dx, or give --no-memory-check to try "
-                   "anyway");
+                   " of memory are available; coarsen dx, run it on several nodes (mpirun: "
+                   "each node holds its ranks' share), or give --no-memory-check to try anyway");
 }
 
 std::string describe_estimate(const SetupEstimate& e) {

@@ -25,6 +25,7 @@
 #include "armando/parallel/comm.hpp"
 #include "armando/parallel/domain.hpp"
 #include "armando/parallel/id_blocks.hpp"
+#include "armando/parallel/node_memory.hpp"
 #include "armando/parallel_errors.hpp"
 #include "armando/particle_copy.hpp"
 #include "armando/progress_line.hpp"
@@ -229,8 +230,19 @@ Simulation::Simulation(const Case& c, Registry& reg, const RunOptions& opt) : ca
     spdlog::info("restarting from {} at step {}, t = {:.6g} s", opt.restart.string(), step_, time_);
   } else {
     const SetupEstimate est = estimate_setup(c);
-    check_memory(est, opt.no_memory_check);
     fresh_part = fresh_setup_share(c, boundaries_);
+    {
+      // Under mpirun the ranks of each node add their shares (all of it where every rank
+      // builds the whole set; rank 0 also holds what a gathering writer or checkpoint gathers).
+      const bool collective =
+          c.parallel.string("hdf5") == "collective" && collective_hdf5_available();
+      bool gathers = c.output.boolean("checkpoint") && !collective;
+      for (const auto& w : c.writers)
+        gathers = gathers || !(collective && build<Writer>(c, w.model, reg)->writes_collectively());
+      const parallel::RankLoad mine = parallel::rank_load(est, parallel::rank(), parallel::size(),
+                                                          fresh_part.parts <= 1, gathers);
+      parallel::check_node_memory(est, mine, opt.no_memory_check);
+    }
     ps_ = make_particles(c, eos_, fresh_part);
     const GhostContext gc{time_, table_.support(), &table_};
     for (auto& b : boundaries_) b->setup(ps_, gc);

@@ -95,6 +95,24 @@ TEST(SetupGuard, MemoryLimitOfTheProcessIsRespected) {
   EXPECT_NE(r.err.find("of memory are available"), std::string::npos) << r.err;
 }
 
+// ARMANDO_NODE_MEMORY declares the machine's memory (what a job may take there): the 400
+// particles need about 40 MiB, refused under 10 MiB, run under 1 GiB; a value that is not a
+// size is bad input.
+TEST(SetupGuard, DeclaredNodeMemoryIsRespected) {
+  const fs::path d = fresh_scratch("armando_setup_guard", "node_memory");
+  const fs::path f = write_text(d / "case.yaml", gas2d(kBox));
+  const std::string check = armando_exe() + " check " + f.string();
+  auto r = run_command("ARMANDO_NODE_MEMORY=10M " + check);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("but only 10 MiB of memory are available"), std::string::npos) << r.err;
+  r = run_command("ARMANDO_NODE_MEMORY=1G " + check);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  r = run_command("ARMANDO_NODE_MEMORY=1Gb " + check);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("ARMANDO_NODE_MEMORY=1Gb: expected a size in bytes"), std::string::npos)
+      << r.err;
+}
+
 TEST(SetupGuard, PositionsBeyondADoubleAreRefusedNotAHang) {
   const fs::path d = fresh_scratch("armando_setup_guard", "overflow");
   // Two regions at +-1e308 (a few particles each): their span overflows a double.

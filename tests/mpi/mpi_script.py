@@ -15,3 +15,12 @@ def parser():
 def rank_env():
     return dict(os.environ, OMP_NUM_THREADS="1", OMPI_MCA_mpi_yield_when_idle="1",
                 OMPI_MCA_rmaps_base_oversubscribe="1")
+
+
+def finish(failures, ok):
+    """The script's exit status: 1 after printing each failure, else 0 after `ok`."""
+    if failures:
+        print("\n".join("FAIL: " + f for f in failures))
+        return 1
+    print("OK: " + ok)
+    return 0

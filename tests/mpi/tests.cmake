@@ -163,6 +163,13 @@ if(ARMANDO_MPI)
                    --steps 1 --output "${CMAKE_BINARY_DIR}/mpi_tests/pairs_once" --overwrite
                    "--set=nnps={type: linked_list, pairs: once}")
   set_tests_properties(mpi_pairs_once_refused PROPERTIES LABELS mpi TIMEOUT 600 PROCESSORS 2)
+  # The setup's memory check adds the shares of a node's ranks (MPI_COMM_TYPE_SHARED) and
+  # compares the sum with the node's memory, declared by ARMANDO_NODE_MEMORY here: refused
+  # (exit 2, naming the node and the figures) or run, on either side of the figures.
+  add_test(NAME mpi_node_memory_check
+           COMMAND /usr/bin/python3 "${_mpi_dir}/node_memory.py" --app "$<TARGET_FILE:armando>"
+                   --mpirun "${MPIEXEC_EXECUTABLE}" --case "${CMAKE_SOURCE_DIR}/configs/sod.yaml"
+                   --out "${CMAKE_BINARY_DIR}/mpi_tests/node_memory")
   # Only `run` runs on several ranks; a bad case is reported once, exit 2.
   add_test(NAME mpi_other_commands_refuse_ranks
            COMMAND "${MPIEXEC_EXECUTABLE}" --allow-run-as-root --oversubscribe -np 2
@@ -177,7 +184,7 @@ if(ARMANDO_MPI)
                        mpi_bad_checkpoint_share_stops_all mpi_collective_hdf5_files
                        mpi_rank_failing_alone_ends_job mpi_setup_fluka_ranks
                        mpi_setup_velocity_profile_ranks mpi_setup_particle_file_ranks
-                       mpi_halo_all_to_all_ranks
+                       mpi_halo_all_to_all_ranks mpi_node_memory_check
                        PROPERTIES LABELS mpi TIMEOUT 600 PROCESSORS 2)
 else()
   # The real binary of a build without MPI (ARMANDO_MPI=OFF; CI builds with MPI, so this runs

@@ -33,6 +33,17 @@ SetupEstimate estimate_setup(const Case& c);
 // Memory this process can still take: MemAvailable, the cgroup's limit and RLIMIT_AS, the
 // least of them (0 when none can be read).
 double available_memory_bytes();
+// The part of it that the processes of one machine share: the environment's
+// ARMANDO_NODE_MEMORY when set (bytes, or with a K/M/G/T suffix, powers of 1024: the memory a
+// job may take on a node, and how the tests set a limit), else MemAvailable and the cgroup's
+// limit, the lesser (0: unknown). InputError for a value that is not a size.
+double node_memory_bytes();
+// The address-space limit of this process (RLIMIT_AS; 0: none).
+double process_memory_limit();
+// "1.5 GiB", "512 MiB".
+std::string human_bytes(double b);
+// "12345" below 1e7, else "1.23e+08".
+std::string human_count(double n);
 
 // InputError with the estimate when it exceeds the available memory (unless `allow`).
 void check_memory(const SetupEstimate& e, bool allow);
