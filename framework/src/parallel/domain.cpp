@@ -135,34 +135,48 @@ void Domain::exchange_halo(ParticleSet& ps, double kappa) {
   if (!distributed()) return;
   const std::size_t n = ps.size();
   // The frame: the box, largest h and count of all ranks' particles, as the serial run's
-  // grid sees them.
+  // grid sees them. Every rank's box, largest h and count in one MPI_Allgather (8 numbers a
+  // rank: lo, hi, h_max, count); the frame is their minimum, maximum and sum, the same on
+  // every rank (exact: whole counts, and min and max do not round).
   const double inf = std::numeric_limits<double>::infinity();
-  std::vector<double> lo(3, inf), hi(3, -inf);
+  constexpr std::size_t stride = 8;
+  std::vector<double> mine(stride, 0.0);
+  for (int d = 0; d < dim_; ++d) {
+    mine[static_cast<std::size_t>(d)] = inf;
+    mine[3 + static_cast<std::size_t>(d)] = -inf;
+  }
   double hmax = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     for (int d = 0; d < dim_; ++d) {
-      lo[static_cast<std::size_t>(d)] = std::min(lo[static_cast<std::size_t>(d)], ps.x[d][i]);
-      hi[static_cast<std::size_t>(d)] = std::max(hi[static_cast<std::size_t>(d)], ps.x[d][i]);
+      double& lo = mine[static_cast<std::size_t>(d)];
+      double& hi = mine[3 + static_cast<std::size_t>(d)];
+      lo = std::min(lo, ps.x[d][i]);
+      hi = std::max(hi, ps.x[d][i]);
     }
     hmax = std::max(hmax, ps.h[i]);
   }
-  // This rank's own box, before the reductions make lo/hi global.
-  std::vector<double> mine(6);
-  for (int d = 0; d < 3; ++d) {
-    mine[static_cast<std::size_t>(d)] = d < dim_ ? lo[static_cast<std::size_t>(d)] : 0.0;
-    mine[3 + static_cast<std::size_t>(d)] = d < dim_ ? hi[static_cast<std::size_t>(d)] : 0.0;
+  mine[6] = hmax;
+  mine[7] = static_cast<double>(n);
+  const std::vector<double> boxes = all_gather(mine);
+  std::vector<double> lo(3, inf), hi(3, -inf);
+  double h_all = 0.0, count = 0.0;
+  for (int r = 0; r < ranks_; ++r) {
+    const double* b = boxes.data() + stride * static_cast<std::size_t>(r);
+    for (int d = 0; d < dim_; ++d) {
+      lo[static_cast<std::size_t>(d)] = std::min(lo[static_cast<std::size_t>(d)], b[d]);
+      hi[static_cast<std::size_t>(d)] = std::max(hi[static_cast<std::size_t>(d)], b[3 + d]);
+    }
+    h_all = std::max(h_all, b[6]);
+    count += b[7];
   }
-  min_all(lo);
-  max_all(hi);
   ps.frame.set = true;
-  ps.frame.h_max = max_all(hmax);
-  ps.frame.count = static_cast<std::size_t>(sum_all(static_cast<long>(n)));
+  ps.frame.h_max = h_all;
+  ps.frame.count = static_cast<std::size_t>(count);
   for (int d = 0; d < 3; ++d) {
     const bool on = d < dim_ && std::isfinite(lo[static_cast<std::size_t>(d)]);
     ps.frame.lo[d] = on ? lo[static_cast<std::size_t>(d)] : 0.0;
     ps.frame.hi[d] = on ? hi[static_cast<std::size_t>(d)] : 0.0;
   }
-  const std::vector<double> boxes = all_gather(mine);
 
   // Any neighbour j of a particle i inside rank r's box is within kappa (h_i + h_j)/2 <=
   // kappa h_max of i, so at most that far from the box. A relative margin covers rounding.
@@ -172,11 +186,11 @@ void Domain::exchange_halo(ParticleSet& ps, double kappa) {
   // expression from either side (the gap of two boxes, symmetric in them), so both ranks
   // of a pair list each other, and with a wider margin than the particles' test, so that no
   // particle within reach is left out by rounding.
-  const double* me = boxes.data() + 6 * rank_;
+  const double* me = boxes.data() + stride * static_cast<std::size_t>(rank_);
   std::vector<int> near;
   for (int r = 0; r < ranks_; ++r) {
     if (r == rank_) continue;
-    const double* b = boxes.data() + 6 * r;
+    const double* b = boxes.data() + stride * static_cast<std::size_t>(r);
     bool overlaps = b[0] <= b[3] && me[0] <= me[3];  // an empty rank has an inverted box
     for (int d = 0; d < dim_ && overlaps; ++d)
       overlaps = std::max(me[d] - b[3 + d], b[d] - me[3 + d]) <= reach * (1.0 + 1e-6);
@@ -190,7 +204,7 @@ void Domain::exchange_halo(ParticleSet& ps, double kappa) {
   const Companions none;
   for (std::size_t i = 0; i < n; ++i)
     for (const int r : near) {
-      const double* b = boxes.data() + 6 * r;
+      const double* b = boxes.data() + stride * static_cast<std::size_t>(r);
       double d2 = 0.0;
       for (int d = 0; d < dim_; ++d) {
         const double x = ps.x[d][i];
