@@ -77,7 +77,7 @@ void check_file_values(const ParticleSet& src, const std::filesystem::path& path
 
 RegionPart load_external(const std::string& shape, const std::filesystem::path& path,
                          const Params& r, const Case& c, int material, double rho0, ParticleSet& ps,
-                         RowShare share) {
+                         RowShare share, const PlaneChunks::SumParts& sum_parts) {
   if (shape == "file") {
     std::vector<std::string> names;
     std::size_t rows = 0;
@@ -117,6 +117,7 @@ RegionPart load_external(const std::string& shape, const std::filesystem::path& 
   o.offset =
       r.string("offset") == "node" ? geometry::LatticeOffset::node : geometry::LatticeOffset::cell;
   o.rows = share;
+  o.sum_parts = sum_parts;
   const geometry::SprayResult res = geometry::spray(mesh, o);
   append_particles(ps, res.particles, {}, c, material, false, path);
   if (r.real("mass") > 0)

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "armando/case.hpp"
+#include "armando/io/plane_chunks.hpp"
 #include "armando/io/row_share.hpp"
 #include "armando/particles.hpp"
 
@@ -17,9 +18,10 @@ struct RegionPart {
 };
 
 // Append the particles of a `file` or `mesh` region to ps (real particles, before ghosts):
-// only the part `share` of them (a rank of a distributed setup).
+// only the part `share` of them (a rank of a distributed setup). A mesh's lattice points are
+// counted by the ranks together when `sum_parts` is set (collective: PlaneChunks).
 RegionPart load_external(const std::string& shape, const std::filesystem::path& path,
                          const Params& r, const Case& c, int material, double rho0, ParticleSet& ps,
-                         RowShare share = {});
+                         RowShare share = {}, const PlaneChunks::SumParts& sum_parts = {});
 
 }  // namespace armando

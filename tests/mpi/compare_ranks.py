@@ -136,6 +136,9 @@ def main():
                          "after the first cut (which falls between lattice planes)")
     ap.add_argument("--setup-only", action="store_true",
                     help="a few steps to check a setup path: no crossing or re-balance needed")
+    ap.add_argument("--whole-setup", action="store_true",
+                    help="the case's setup needs every particle (a ghost boundary's "
+                         "regularise): every rank must build the whole set, then keep its share")
     ap.add_argument("--restart-from", type=int, default=0,
                     help="also write a checkpoint at --restart-step with this many ranks and "
                          "restart it with each of --restart-with (1: without mpirun)")
@@ -173,7 +176,12 @@ def main():
             failures.append("np %d: the domain was never re-balanced" % n)
         diffs, worst = compare(ref, load(final_checkpoint(d)), a.tolerance)
         failures += ["np %d: %s" % (n, x) for x in diffs]
-        if n > 1:
+        if n > 1 and a.whole_setup:
+            built = par.get("setup_built", [])
+            if built != [s["particles"]] * n:
+                failures.append("np %d: setup_built %s, not the whole set of %d on each rank"
+                                % (n, built, s["particles"]))
+        elif n > 1:
             failures += setup_share_failures(n, s, regions, a.cut_slack)
         print("np %d: %d datasets, largest relative difference %.3g, crossed %d, re-balanced "
               "%d, halo %.1f a rank, %.0f bytes a rank and step, setup peak %d of %d particles"

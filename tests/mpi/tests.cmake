@@ -58,6 +58,22 @@ if(ARMANDO_MPI)
   add_test(NAME mpi_setup_particle_file_ranks COMMAND ${_cmp}
            --case "${CMAKE_SOURCE_DIR}/configs/rigid_rotation_2d.yaml" ${_setup_sets}
            --out "${CMAKE_BINARY_DIR}/mpi_tests/setup_particle_file")
+  # A mesh region: each rank counts the lattice points of its own chunks of planes and
+  # locates those of its rows' planes only (no rank lists the whole mesh's points); and a
+  # mesh with a setup that needs every particle (a ghost tank regularised by mass), where
+  # every rank sprays the whole mesh, then keeps its share.
+  if(ARMANDO_GMSH)
+    add_test(NAME mpi_setup_mesh_ranks COMMAND ${_cmp}
+             --case "${_mpi_dir}/mesh_cylinder_3d.yaml" ${_setup_sets}
+             --out "${CMAKE_BINARY_DIR}/mpi_tests/setup_mesh"
+             "--set=particles.0.path=${ARMANDO_TEST_MESHES}/cylinder_d2_l8_free.bdf")
+    add_test(NAME mpi_setup_mesh_ghost_ranks COMMAND ${_cmp}
+             --case "${_mpi_dir}/mesh_disc_ghost_2d.yaml" ${_setup_sets} --whole-setup
+             --out "${CMAKE_BINARY_DIR}/mpi_tests/setup_mesh_ghost"
+             "--set=particles.0.path=${ARMANDO_TEST_MESHES}/disc_r1_free.bdf")
+    set_tests_properties(mpi_setup_mesh_ranks mpi_setup_mesh_ghost_ranks PROPERTIES
+                         LABELS mpi TIMEOUT 600 PROCESSORS 2)
+  endif()
   # Halo exchanges and migrations go point to point to the ranks within reach (the default,
   # above); the first version's all-to-all over all ranks gives the same run.
   add_test(NAME mpi_halo_all_to_all_ranks COMMAND ${_cmp}
@@ -165,7 +181,8 @@ if(ARMANDO_MPI)
   set_tests_properties(mpi_pairs_once_refused PROPERTIES LABELS mpi TIMEOUT 600 PROCESSORS 2)
   # The setup's memory check adds the shares of a node's ranks (MPI_COMM_TYPE_SHARED) and
   # compares the sum with the node's memory, declared by ARMANDO_NODE_MEMORY here: refused
-  # (exit 2, naming the node and the figures) or run, on either side of the figures.
+  # (exit 2, naming the node and the figures) or run, on either side of the figures; with
+  # ARMANDO_RANKS_PER_NODE=2 a case larger than the node runs on 4 ranks, two a node.
   add_test(NAME mpi_node_memory_check
            COMMAND /usr/bin/python3 "${_mpi_dir}/node_memory.py" --app "$<TARGET_FILE:armando>"
                    --mpirun "${MPIEXEC_EXECUTABLE}" --case "${CMAKE_SOURCE_DIR}/configs/sod.yaml"

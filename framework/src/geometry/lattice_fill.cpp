@@ -70,13 +70,18 @@ Range bbox_range(const std::array<Point, N>& p, const Lattice& lat, int axis) {
   return axis_range(a, b, lat, axis);
 }
 
+// Only the planes [planes.lo, planes.hi] across the slowest axis.
 void fill_tet(const Mesh& mesh, const std::array<Index, 4>& t, const Lattice& lat,
-              std::vector<std::uint64_t>& out) {
+              const Range& planes, std::vector<std::uint64_t>& out) {
   std::array<P3, 4> p;
   for (int k = 0; k < 4; ++k) {
     const Vec3& x = mesh.nodes[t[k]];
     p[k] = P3(x[0], x[1], x[2]);
   }
+  Range rk = bbox_range(p, lat, 2);
+  rk.lo = std::max(rk.lo, planes.lo);
+  rk.hi = std::min(rk.hi, planes.hi);
+  if (rk.hi < rk.lo) return;
   std::array<Side<P3>, 4> side;
   for (int f = 0; f < 4; ++f) {
     std::array<Index, 3> n{};
@@ -89,7 +94,7 @@ void fill_tet(const Mesh& mesh, const std::array<Index, 4>& t, const Lattice& la
     if (s.inside == 0) return;  // flat: validate_mesh refuses these; nothing inside anyway
     s.keep_on = s.inside * lex_normal_sign(s.v[0], s.v[1], s.v[2]) > 0;
   }
-  const Range ri = bbox_range(p, lat, 0), rj = bbox_range(p, lat, 1), rk = bbox_range(p, lat, 2);
+  const Range ri = bbox_range(p, lat, 0), rj = bbox_range(p, lat, 1);
   const auto n0 = static_cast<std::uint64_t>(lat.count[0]);
   const auto n1 = static_cast<std::uint64_t>(lat.count[1]);
   for (std::int64_t k = rk.lo; k <= rk.hi; ++k)
@@ -112,9 +117,13 @@ void fill_tet(const Mesh& mesh, const std::array<Index, 4>& t, const Lattice& la
 }
 
 void fill_triangle(const Mesh& mesh, const std::array<Index, 3>& t, const Lattice& lat,
-                   std::vector<std::uint64_t>& out) {
+                   const Range& planes, std::vector<std::uint64_t>& out) {
   std::array<P2, 3> p;
   for (int k = 0; k < 3; ++k) p[k] = P2(mesh.nodes[t[k]][0], mesh.nodes[t[k]][1]);
+  Range rj = bbox_range(p, lat, 1);
+  rj.lo = std::max(rj.lo, planes.lo);
+  rj.hi = std::min(rj.hi, planes.hi);
+  if (rj.hi < rj.lo) return;
   std::array<Side<P2>, 3> side;
   for (int e = 0; e < 3; ++e) {
     Index a = (e + 1) % 3, b = (e + 2) % 3;
@@ -125,7 +134,7 @@ void fill_triangle(const Mesh& mesh, const std::array<Index, 3>& t, const Lattic
     if (s.inside == 0) return;
     s.keep_on = s.inside * lex_normal_sign(s.v[0], s.v[1]) > 0;
   }
-  const Range ri = bbox_range(p, lat, 0), rj = bbox_range(p, lat, 1);
+  const Range ri = bbox_range(p, lat, 0);
   const auto n0 = static_cast<std::uint64_t>(lat.count[0]);
   for (std::int64_t j = rj.lo; j <= rj.hi; ++j)
     for (std::int64_t i = ri.lo; i <= ri.hi; ++i) {
@@ -186,6 +195,12 @@ Lattice make_lattice(const Box& box, double dx, LatticeOffset offset, int dim,
 }
 
 InsidePoints lattice_points_inside(const Mesh& mesh, const Lattice& lat) {
+  return lattice_points_inside(mesh, lat, 0, lat.count[lat.dim == 3 ? 2 : 1]);
+}
+
+InsidePoints lattice_points_inside(const Mesh& mesh, const Lattice& lat, std::int64_t plane_lo,
+                                   std::int64_t plane_hi) {
+  const Range planes{plane_lo, plane_hi - 1};
   std::vector<std::array<Index, 3>> triangles;
   if (lat.dim == 2) {
     triangles = mesh.tris;
@@ -203,9 +218,9 @@ InsidePoints lattice_points_inside(const Mesh& mesh, const Lattice& lat) {
 #pragma omp for schedule(dynamic, 16)
     for (std::int64_t e = 0; e < elements; ++e) {
       if (lat.dim == 3)
-        fill_tet(mesh, mesh.tets[static_cast<std::size_t>(e)], lat, mine);
+        fill_tet(mesh, mesh.tets[static_cast<std::size_t>(e)], lat, planes, mine);
       else
-        fill_triangle(mesh, triangles[static_cast<std::size_t>(e)], lat, mine);
+        fill_triangle(mesh, triangles[static_cast<std::size_t>(e)], lat, planes, mine);
     }
   }
   InsidePoints result;

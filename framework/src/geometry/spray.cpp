@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <optional>
 
 #include "armando/error.hpp"
 
@@ -34,15 +35,36 @@ SprayResult spray(const Mesh& mesh, const SprayOptions& options) {
 
   const Lattice lattice =
       make_lattice(st.bbox, options.dx, options.offset, st.dim, options.max_lattice_points);
-  const InsidePoints inside = lattice_points_inside(mesh, lattice);
-  st.particles = inside.index.size();
+  // A part (a rank of a distributed setup) counts the points of its chunks of planes, then
+  // locates those of the planes its rows lie in: `inside` holds the points from the
+  // `before`-th on. The whole spray: every point.
+  const bool part_only = options.rows.parts > 1;
+  const int slow = st.dim == 3 ? 2 : 1;
+  InsidePoints inside;
+  std::size_t before = 0;
+  std::optional<PlaneChunks> chunks;
+  if (part_only) {
+    chunks.emplace(
+        lattice.count[slow], options.rows,
+        [&](std::int64_t a, std::int64_t b) {
+          const InsidePoints found = lattice_points_inside(mesh, lattice, a, b);
+          return PlaneChunks::Count{static_cast<double>(found.index.size()),
+                                    static_cast<double>(found.duplicates)};
+        },
+        options.sum_parts);
+    st.particles = static_cast<std::size_t>(chunks->points());
+    st.overlap_points = static_cast<std::size_t>(chunks->overlapping());
+  } else {
+    inside = lattice_points_inside(mesh, lattice);
+    st.particles = inside.index.size();
+    st.overlap_points = inside.duplicates;
+  }
   if (st.particles == 0)
     r.warnings.push_back("no lattice point falls inside the mesh: dx = " +
                          std::to_string(options.dx) + " is too coarse for it (or check --scale)");
-  st.overlap_points = inside.duplicates;
-  if (inside.duplicates)
+  if (st.overlap_points)
     r.warnings.push_back(
-        std::to_string(inside.duplicates) +
+        std::to_string(st.overlap_points) +
         " lattice points lie in two elements: the mesh overlaps itself (kept once)");
   const SurfaceSamples surface = sample_surfaces(mesh, options.surfaces, options.dx, &r.warnings);
   st.virtual_particles = surface.x.size();
@@ -51,6 +73,15 @@ SprayResult spray(const Mesh& mesh, const SprayOptions& options) {
   ps.dim = st.dim;
   const std::size_t total = st.particles + st.virtual_particles;
   const std::size_t first = options.rows.first(total), n = options.rows.count(total);
+  if (part_only) {
+    // The part's rows among the inside points, [first, first + n) less the walls, and the
+    // planes that hold them: only those are located.
+    const PlaneChunks::Planes planes =
+        chunks->planes_holding(first, std::min(first + n, st.particles));
+    if (planes.end_plane > planes.first_plane)
+      inside = lattice_points_inside(mesh, lattice, planes.first_plane, planes.end_plane);
+    before = planes.before;
+  }
   ps.resize(n);
   ps.n_real = n;
   ExtraField& normal = ps.add_field("normal", 3, "1", true, true);
@@ -60,7 +91,7 @@ SprayResult spray(const Mesh& mesh, const SprayOptions& options) {
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t i = first + k;  // index in the whole spray
     const bool wall = i >= st.particles;
-    const Vec3 x = wall ? surface.x[i - st.particles] : lattice.point(inside.index[i]);
+    const Vec3 x = wall ? surface.x[i - st.particles] : lattice.point(inside.index[i - before]);
     for (int d = 0; d < 3; ++d) ps.x[d][k] = x[d];
     if (wall)
       for (int d = 0; d < 3; ++d) normal.data[3 * k + d] = surface.normal[i - st.particles][d];

@@ -58,5 +58,9 @@ struct InsidePoints {
 // drops the opposite ones, so a node-aligned lattice fills a box with N^3 points, not
 // (N+1)^3.
 InsidePoints lattice_points_inside(const Mesh& mesh, const Lattice& lattice);
+// The same for the planes [plane_lo, plane_hi) across the lattice's slowest axis (z in 3D,
+// y in 2D) only: the points of those planes that the whole call finds, and their duplicates.
+InsidePoints lattice_points_inside(const Mesh& mesh, const Lattice& lattice, std::int64_t plane_lo,
+                                   std::int64_t plane_hi);
 
 }  // namespace armando::geometry

@@ -17,6 +17,7 @@
 #include "armando/geometry/lattice.hpp"
 #include "armando/geometry/mesh.hpp"
 #include "armando/geometry/surface_sampling.hpp"
+#include "armando/io/plane_chunks.hpp"
 #include "armando/io/row_share.hpp"
 #include "armando/particles.hpp"
 
@@ -31,8 +32,13 @@ struct SprayOptions {
   SurfaceSelection surfaces;  // where to put virtual particles; empty: none
   std::uint64_t max_lattice_points = std::uint64_t{1} << 36;
   // The part of the particles to make (a rank of a distributed setup: ids stay those of the
-  // whole spray); the stats count them all.
+  // whole spray); the stats count them all. A part locates the lattice points of its own
+  // planes only (PlaneChunks: the planes of its chunks to count, then those of its rows), so
+  // no part lists every point inside the mesh; the surfaces' points are sampled by every part.
   RowShare rows;
+  // Adds the parts' chunk counts (MPI_Allreduce over the ranks); empty: this process counts
+  // every part's chunks itself.
+  PlaneChunks::SumParts sum_parts;
 };
 
 struct SprayStats {
