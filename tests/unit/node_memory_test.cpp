@@ -44,7 +44,8 @@ TEST(NodeMemory, ARankHoldsItsShareAndItsBase) {
   const SetupEstimate e = estimate(1e8);
   const RankLoad l = rank_load(e, 3, 8, false, false);
   EXPECT_DOUBLE_EQ(l.particles, 1.25e7);
-  EXPECT_DOUBLE_EQ(l.bytes, estimate_rank_base_bytes + armando::estimate_bytes_per_particle * 1.25e7);
+  EXPECT_DOUBLE_EQ(l.bytes,
+                   estimate_rank_base_bytes + armando::estimate_bytes_per_particle * 1.25e7);
   // Every rank builds the whole set for a setup that needs every particle.
   EXPECT_DOUBLE_EQ(rank_load(e, 3, 8, true, false).particles, 1e8);
   // Rank 0 alone holds the gathered copy of a gathering writer.

@@ -38,9 +38,10 @@ PlaneChunks part_of(const std::vector<int>& n, int part, int parts, std::vector<
   const auto planes = static_cast<std::int64_t>(n.size());
   const auto own = [&](int q) {
     std::vector<double> got;
-    PlaneChunks(planes, RowShare{q, parts},
-                [&](std::int64_t a, std::int64_t b) { return count_of(n, a, b); },
-                [&](std::span<double> v) { got.assign(v.begin(), v.end()); });
+    PlaneChunks(
+        planes, RowShare{q, parts},
+        [&](std::int64_t a, std::int64_t b) { return count_of(n, a, b); },
+        [&](std::span<double> v) { got.assign(v.begin(), v.end()); });
     return got;
   };
   return PlaneChunks(
@@ -71,9 +72,9 @@ TEST(PlaneChunks, PartsCountTheirOwnPlanesAndFindTheirRows) {
         ASSERT_EQ(c.points(), total);
         ASSERT_EQ(c.overlapping(), odd);
         // The same counts as one process counting every chunk itself.
-        const PlaneChunks alone(
-            static_cast<std::int64_t>(planes), RowShare{part, parts},
-            [&](std::int64_t a, std::int64_t b) { return count_of(n, a, b); }, {});
+        const PlaneChunks alone(static_cast<std::int64_t>(planes), RowShare{part, parts},
+                                [&](std::int64_t a, std::int64_t b) { return count_of(n, a, b); },
+                                {});
         ASSERT_EQ(alone.points(), total);
         // The part's rows: walking its planes from `before` reaches every one of them.
         const RowShare share{part, parts};

@@ -30,11 +30,11 @@ RankLoad rank_load(const SetupEstimate& e, int rank, int ranks, bool whole_set, 
 
 // The ranks of one machine and what they need together.
 struct NodeLoad {
-  std::string name;             // the machine's name (MPI_Get_processor_name)
+  std::string name;  // the machine's name (MPI_Get_processor_name)
   int first_rank = 0, last_rank = 0, ranks = 1, job_ranks = 1;
-  double particles = 0;         // summed over its ranks
-  double bytes = 0;             // summed over its ranks
-  double available = 0;         // node_memory_bytes() there (0: unknown)
+  double particles = 0;  // summed over its ranks
+  double bytes = 0;      // summed over its ranks
+  double available = 0;  // node_memory_bytes() there (0: unknown)
 };
 
 // The refusal for a node whose ranks need more than it has (empty when they fit or the
