@@ -26,6 +26,7 @@ void construct_models(const Case& c, const Registry& reg) {
   std::vector<std::shared_ptr<Term>> terms;
   for (const auto& t : c.terms) terms.push_back(build_model<Term>(c, t, reg));
   check_pressure_force(c, terms);
+  check_material_motion(c, terms);
   build_strength(c, reg, terms);
   for (const auto& b : c.boundaries) build_model<Boundary>(c, b, reg);
   for (const auto& s : c.sources) build_model<Source>(c, s, reg);

@@ -110,11 +110,18 @@ Simulation::Simulation(const Case& c, Registry& reg, const RunOptions& opt) : ca
   for (const auto& s : c.sources) sources_.push_back(build<Source>(c, s, reg));
   check_heating_supply(c, terms_, sources_);
   check_pressure_force(c, terms_);
+  check_material_motion(c, terms_);
   strength_ = build_strength(c, reg, terms_);
   for (const auto& s : strength_) strength_raw_.push_back(s.get());
   has_strength_ = has_strength(c.materials);
   for (const auto& s : sources_) heating_sources_ += s->adds_heating_power() ? 1 : 0;
   for (const auto& t : terms_) uses_prepass_ = uses_prepass_ || t->needs_prepass();
+  for (const auto& t : terms_) density_by_term_ = density_by_term_ || t->sets_density();
+  {
+    bool pair_terms = false;
+    for (const auto& t : terms_) pair_terms = pair_terms || t->pairwise();
+    gather_pass_ = pair_terms || need_rate_for_h_ || !density_by_term_;
+  }
   if (terms_.empty()) spdlog::warn("the case lists no terms: particles feel no force");
   domain_ = std::make_unique<parallel::Domain>(
       parallel::DomainSettings{
@@ -265,6 +272,7 @@ Simulation::Simulation(const Case& c, Registry& reg, const RunOptions& opt) : ca
     for (auto& s : sources_) s->initialise(ps_);
   ps_.add_field("heating_power", 1, "W/m^3", false, false);
   if (has_strength_) add_stress_fields(ps_, c.dim);
+  for (auto& t : terms_) t->register_fields(ps_);
   integrator_->register_fields(ps_);
   // A snapshot restart starts the integrator afresh (warned above); a checkpoint must hold
   // every field the models keep.
@@ -356,8 +364,9 @@ void Simulation::evaluate(double t, double dt) {
   const int nthreads = omp_get_max_threads();
   std::vector<Scratch> scratch(static_cast<std::size_t>(nthreads));
 
-  // Pass 1: summation density (real particles; ghosts keep the copied density).
-  if (density_->is_summation()) {
+  // Pass 1: summation density (real particles; ghosts keep the copied density), unless a
+  // term sets it.
+  if (density_->is_summation() && !density_by_term_) {
     t0 = Clock::now();
     std::vector<double> rho_new(n_real);
     if (!pair_once_ || !pair_once_->summation(*nnps_, ctx, *density_, rho_new))
@@ -368,6 +377,15 @@ void Simulation::evaluate(double t, double dt) {
     for (std::size_t i = 0; i < n_real; ++i) ps_.rho[i] = rho_new[i];
     for (const auto& b : boundaries_) b->refresh_ghosts(ps_);
     domain_->refresh_halo(ps_, ps_.rho);  // the next passes read the neighbours' new density
+    phases_.density += seconds_since(t0);
+  }
+
+  // A term that defines every particle's density (rho0/det F) sets it before the EOS.
+  if (density_by_term_) {
+    t0 = Clock::now();
+    for (auto& term : terms_)
+      if (term->sets_density()) term->set_density(ps_, ctx);
+    for (const auto& b : boundaries_) b->refresh_ghosts(ps_);
     phases_.density += seconds_since(t0);
   }
 
@@ -416,8 +434,10 @@ void Simulation::evaluate(double t, double dt) {
     if (domain_->distributed()) exchange_prepass_results();
   }
 
-  // Pass 2: pair terms and the continuity density rate, gathered per particle.
-  const bool rate_density = !density_->is_summation();
+  // Pass 2: pair terms and the continuity density rate, gathered per particle (the term
+  // that sets the density gives its rate too; with no pair term, nothing to gather).
+  const bool rate_density = !density_->is_summation() && !density_by_term_;
+  if (!gather_pass_) rates_.zero();
   const DensityScheme* continuity = density_.get();
   for (auto& sc : scratch) {
     sc.pairs = 0;
@@ -434,7 +454,7 @@ void Simulation::evaluate(double t, double dt) {
     scratch[0].most = st.most;
   }
   // The gather pass (no particle when the once pass took the pairs).
-  for_each_block(*nnps_, ps_, table_, scratch, pair_once_ ? 0 : n_real,
+  for_each_block(*nnps_, ps_, table_, scratch, pair_once_ || !gather_pass_ ? 0 : n_real,
                  [&](std::size_t i, const NeighbourBlock& b, Scratch& s) {
                    s.pairs += static_cast<double>(b.n);
                    if (cost) cost[i] = 1.0 + static_cast<double>(b.n);
@@ -469,7 +489,7 @@ void Simulation::evaluate(double t, double dt) {
     most = std::max(most, sc.most);
   }
   pair_count_ += pairs;
-  if (n_real > 0)
+  if (n_real > 0 && (gather_pass_ || pair_once_))  // else no pair was visited
     last_neighbours_ = {static_cast<double>(fewest), pairs / static_cast<double>(n_real),
                         static_cast<double>(most)};
   for (const auto& term : terms_) term->apply(ctx, rates_);

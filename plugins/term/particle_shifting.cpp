@@ -20,6 +20,7 @@ namespace {
 
 class ParticleShiftingTerm final : public Term {
  public:
+  bool drifts_particles() const override { return true; }
   static std::vector<ParamSpec> parameters() {
     return {ParamSpec::real("A", "", "shift coefficient: dr = -A h |v| dt grad C (Skillen 2013: 2)")
                 .def(2.0)

@@ -51,13 +51,13 @@
 #include "armando/strength.hpp"
 #include "armando/symmetric_eigen.hpp"
 #include "armando/term.hpp"
+#include "solid_stress.hpp"
 
 namespace armando {
 namespace {
 
-// Symmetric 3x3 as xx yy zz xy xz yz.
-constexpr int sym_a[6] = {0, 1, 2, 0, 0, 1};
-constexpr int sym_b[6] = {0, 1, 2, 1, 2, 2};
+using solid::sym_a;
+using solid::sym_b;
 
 class StressTerm final : public Term {
  public:
@@ -107,17 +107,8 @@ class StressTerm final : public Term {
     const ParticleSet& ps = ctx.ps;
     const std::size_t n = ps.size();
     solids_ = ctx.strength != nullptr;
-    g_.assign(ctx.eos.size(), 0.0);
-    if (solids_)
-      for (std::size_t k = 0; k < ctx.strength->size() && k < g_.size(); ++k)
-        if ((*ctx.strength)[k]) g_[k] = (*ctx.strength)[k]->shear_modulus();
-    const double* s[6] = {};
-    const double* damage = nullptr;
-    if (solids_) {
-      for (int k = 0; k < stress_components(ps.dim); ++k)
-        s[k] = ps.field(stress_field_names[k]).data.data();
-      damage = ps.field("damage").data.data();
-    }
+    g_ = solid::shear_moduli(ctx.strength, ctx.eos.size());
+    const solid::StressFields fields = solids_ ? solid::StressFields(ps) : solid::StressFields();
     factor_.resize(6 * n);
     inv_rho_.resize(n);
     const bool as = eps_as_ > 0;
@@ -129,12 +120,8 @@ class StressTerm final : public Term {
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
       errors.capture(i, [&] {
-        // Damage D removes the shear and the tension a particle carries.
-        const double intact = damage ? 1.0 - damage[i] : 1.0;
-        const double p = ps.p[i] < 0 ? intact * ps.p[i] : ps.p[i];
         double sig[6];
-        for (int k = 0; k < 6; ++k) sig[k] = s[k] ? intact * s[k][i] : 0.0;
-        for (int k = 0; k < 3; ++k) sig[k] -= p;
+        solid::cauchy_stress(fields, ps.p[i], i, sig);
         const double rho = ps.rho[i];
         const double f = squares_ ? 1.0 / (rho * rho) : 1.0;
         for (int k = 0; k < 6; ++k) factor_[6 * i + static_cast<std::size_t>(k)] = f * sig[k];
@@ -197,59 +184,17 @@ class StressTerm final : public Term {
     if (!solids_) return;
     const ParticleSet& ps = ctx.ps;
     const std::size_t n = ps.n_real;
-    const int nc = stress_components(ps.dim);
-    const double* s[6] = {};
-    double* ds[6] = {};
-    for (int k = 0; k < nc; ++k) {
-      s[k] = ps.field(stress_field_names[k]).data.data();
-      ds[k] = rates.fields.at(stress_field_names[k]).data();
-    }
-    rates.strain_rate.assign(n, 0.0);
-    double* rate_eq = rates.strain_rate.data();
+    const solid::StressRates out(ps, rates);
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
       const double G = g_[static_cast<std::size_t>(ps.material[i])];
-      if (G == 0.0) continue;
-      const double* L = &grad_[9 * i];
-      double e[3][3], w[3][3], S[3][3];
-      for (int a = 0; a < 3; ++a)
-        for (int b = 0; b < 3; ++b) {
-          e[a][b] = 0.5 * (L[3 * a + b] + L[3 * b + a]);
-          w[a][b] = 0.5 * (L[3 * a + b] - L[3 * b + a]);
-        }
-      for (int k = 0; k < 6; ++k)
-        S[sym_a[k]][sym_b[k]] = S[sym_b[k]][sym_a[k]] = s[k] ? s[k][i] : 0;
-      const double iso = (e[0][0] + e[1][1] + e[2][2]) / 3.0;
-      double ee = 0.0;
-      for (int a = 0; a < 3; ++a)
-        for (int b = 0; b < 3; ++b) {
-          const double d = e[a][b] - (a == b ? iso : 0.0);
-          ee += d * d;
-        }
-      rate_eq[i] = std::sqrt(2.0 / 3.0 * ee);
-      for (int k = 0; k < nc; ++k) {
-        const int a = sym_a[k], b = sym_b[k];
-        double rot = 0.0;
-        for (int c = 0; c < 3; ++c) rot += w[a][c] * S[c][b] - S[a][c] * w[c][b];
-        ds[k][i] = 2.0 * G * (e[a][b] - (a == b ? iso : 0.0)) + rot;
-      }
+      if (G != 0.0) out.set(i, &grad_[9 * i], G);
     }
   }
 
   double max_dt(const StepContext& ctx, const Rates&) const override {
     if (!solids_) return std::numeric_limits<double>::infinity();
-    const ParticleSet& ps = ctx.ps;
-    double dt = std::numeric_limits<double>::infinity();
-#pragma omp parallel for reduction(min : dt) schedule(static)
-    for (std::size_t i = 0; i < ps.n_real; ++i) {
-      const double G = g_[static_cast<std::size_t>(ps.material[i])];
-      if (G == 0.0 || ps.kind[i] != Kind::fluid) continue;
-      const double v =
-          std::sqrt(ps.v[0][i] * ps.v[0][i] + ps.v[1][i] * ps.v[1][i] + ps.v[2][i] * ps.v[2][i]);
-      const double cl = std::sqrt(ps.c[i] * ps.c[i] + 4.0 * G / (3.0 * ps.rho[i]));
-      dt = std::min(dt, courant_ * ps.h[i] / (cl + v));
-    }
-    return dt;
+    return solid::elastic_wave_dt(ctx.ps, g_, courant_);
   }
 
  private:

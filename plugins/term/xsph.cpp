@@ -10,6 +10,7 @@ namespace {
 
 class XsphTerm final : public Term {
  public:
+  bool drifts_particles() const override { return true; }
   static std::vector<ParamSpec> parameters() {
     return {ParamSpec::real("epsilon", "",
                             "weight of the neighbour-averaged velocity. Default 0.5: Monaghan's "

@@ -39,8 +39,12 @@ double peak(const fs::path& csv) {
   return x[k] + 0.5 * (x[k + 1] - x[k]) * (y0 - y2) / (y0 - 2 * y1 + y2);
 }
 
+const char* ul_terms = "{type: stress}";
+// The total-Lagrangian form (plugins/term/total_lagrangian.cpp): same bar, same viscosity.
+const char* tl_terms = "{type: total_lagrangian}";
+
 double pulse_speed(const std::string& name, const std::string& integrator,
-                   const std::string& strength) {
+                   const std::string& strength, const std::string& solid_term = ul_terms) {
   const fs::path d = fresh_scratch("armando_elastic_bar", name);
   const std::string text = R"(
 name: bar
@@ -60,7 +64,7 @@ particles:
   - {shape: box, min: [-0.025], max: [0.025], dx: 1.0e-4, offset: cell, h_factor: 1.4,
      material: al, heat_peak_e: 1000.0, heat_sigma: 1.0e-3, heat_centre: [0.0]}
 terms:
-  - {type: stress}
+  - )" + solid_term + R"(
   - {type: artificial_viscosity, alpha: 0.1, beta: 0.2}
 output:
   checkpoint: false
@@ -102,4 +106,13 @@ TEST(ElasticBar, WithoutStrengthThePulseRunsAtTheBulkSpeed) {
   std::printf("no strength: pulse speed %.1f m/s, c_bulk %.1f m/s (%+.2f %%)\n", c, c_bulk,
               100 * (c / c_bulk - 1));
   EXPECT_NEAR(c, c_bulk, 0.02 * c_bulk);
+}
+
+TEST(ElasticBar, TotalLagrangianPulseRunsAtTheLongitudinalSpeed) {
+  for (const char* integrator : {"leapfrog", "predictor_corrector"}) {
+    const double c = pulse_speed(std::string("tl_") + integrator, integrator, elastic, tl_terms);
+    std::printf("total_lagrangian, %s: pulse speed %.1f m/s, c_L %.1f m/s (%+.2f %%)\n", integrator,
+                c, c_long, 100 * (c / c_long - 1));
+    EXPECT_NEAR(c, c_long, 0.02 * c_long) << integrator;
+  }
 }

@@ -21,7 +21,10 @@ inline ModelContext context_for(const Case& c, const ModelChoice& m, const Regis
   ctx.owner = m.path;
   ctx.registry = &reg;
   ctx.materials = c.material_names();
-  for (const auto& mat : c.materials) ctx.specific_heats.push_back(mat.props.real("specific_heat"));
+  for (const auto& mat : c.materials) {
+    ctx.specific_heats.push_back(mat.props.real("specific_heat"));
+    ctx.strengths.push_back(mat.strength.type);
+  }
   return ctx;
 }
 

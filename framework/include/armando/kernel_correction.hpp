@@ -27,9 +27,45 @@ struct GradientCorrection {
   }
 };
 
-// L_i for particle i of a `dim`-dimensional case from its block. A_i is inverted in `dim`
-// dimensions (the others keep the identity); |det A| below 1e-6 of the product of its
-// diagonal magnitudes (a particle with too few neighbours) leaves L = I.
+// L = A^-1 in `dim` dimensions (row-major A; the other axes keep the identity). |det A|
+// below 1e-6 of the product of its diagonal magnitudes (a particle with too few neighbours)
+// leaves L = I and returns false. Shared by the neighbour-block correction below and the
+// total-Lagrangian reference gradients.
+inline bool invert_in_dim(const double (&A9)[9], int dim, double (&L)[3][3]) {
+  const auto A = [&](int a, int c) { return A9[3 * a + c]; };
+  double det = 0.0, diag = 1.0;
+  for (int a = 0; a < dim; ++a) diag *= std::abs(A(a, a));
+  if (dim == 1) {
+    det = A(0, 0);
+    if (!(std::abs(det) > 1e-6 * diag) || diag == 0.0) return false;
+    L[0][0] = 1.0 / det;
+  } else if (dim == 2) {
+    det = A(0, 0) * A(1, 1) - A(0, 1) * A(1, 0);
+    if (!(std::abs(det) > 1e-6 * diag) || diag == 0.0) return false;
+    L[0][0] = A(1, 1) / det, L[0][1] = -A(0, 1) / det;
+    L[1][0] = -A(1, 0) / det, L[1][1] = A(0, 0) / det;
+  } else {
+    // Inverse by cofactors.
+    const double c00 = A(1, 1) * A(2, 2) - A(1, 2) * A(2, 1);
+    const double c01 = A(1, 2) * A(2, 0) - A(1, 0) * A(2, 2);
+    const double c02 = A(1, 0) * A(2, 1) - A(1, 1) * A(2, 0);
+    det = A(0, 0) * c00 + A(0, 1) * c01 + A(0, 2) * c02;
+    if (!(std::abs(det) > 1e-6 * diag) || diag == 0.0) return false;
+    const double inv = 1.0 / det;
+    L[0][0] = c00 * inv;
+    L[1][0] = c01 * inv;
+    L[2][0] = c02 * inv;
+    L[0][1] = (A(0, 2) * A(2, 1) - A(0, 1) * A(2, 2)) * inv;
+    L[1][1] = (A(0, 0) * A(2, 2) - A(0, 2) * A(2, 0)) * inv;
+    L[2][1] = (A(0, 1) * A(2, 0) - A(0, 0) * A(2, 1)) * inv;
+    L[0][2] = (A(0, 1) * A(1, 2) - A(0, 2) * A(1, 1)) * inv;
+    L[1][2] = (A(0, 2) * A(1, 0) - A(0, 0) * A(1, 2)) * inv;
+    L[2][2] = (A(0, 0) * A(1, 1) - A(0, 1) * A(1, 0)) * inv;
+  }
+  return true;
+}
+
+// L_i for particle i of a `dim`-dimensional case from its block (invert_in_dim of A_i).
 inline GradientCorrection bonet_lok_correction(const ParticleSet& ps, std::size_t i,
                                                const NeighbourBlock& block, int dim) {
   (void)i;
@@ -43,38 +79,10 @@ inline GradientCorrection bonet_lok_correction(const ParticleSet& ps, std::size_
     for (int a = 0; a < 3; ++a)
       for (int c = 0; c < 3; ++c) t[3 * a + c] = g[a] * d[c];
   });
+  double A[9];
+  for (std::size_t q = 0; q < 9; ++q) A[q] = s[q];
   GradientCorrection out;
-  const auto A = [&](int a, int c) { return s[static_cast<std::size_t>(3 * a + c)]; };
-  double det = 0.0, diag = 1.0;
-  for (int a = 0; a < dim; ++a) diag *= std::abs(A(a, a));
-  if (dim == 1) {
-    det = A(0, 0);
-    if (!(std::abs(det) > 1e-6 * diag) || diag == 0.0) return out;
-    out.L[0][0] = 1.0 / det;
-  } else if (dim == 2) {
-    det = A(0, 0) * A(1, 1) - A(0, 1) * A(1, 0);
-    if (!(std::abs(det) > 1e-6 * diag) || diag == 0.0) return out;
-    out.L[0][0] = A(1, 1) / det, out.L[0][1] = -A(0, 1) / det;
-    out.L[1][0] = -A(1, 0) / det, out.L[1][1] = A(0, 0) / det;
-  } else {
-    // Inverse by cofactors.
-    const double c00 = A(1, 1) * A(2, 2) - A(1, 2) * A(2, 1);
-    const double c01 = A(1, 2) * A(2, 0) - A(1, 0) * A(2, 2);
-    const double c02 = A(1, 0) * A(2, 1) - A(1, 1) * A(2, 0);
-    det = A(0, 0) * c00 + A(0, 1) * c01 + A(0, 2) * c02;
-    if (!(std::abs(det) > 1e-6 * diag) || diag == 0.0) return out;
-    const double inv = 1.0 / det;
-    out.L[0][0] = c00 * inv;
-    out.L[1][0] = c01 * inv;
-    out.L[2][0] = c02 * inv;
-    out.L[0][1] = (A(0, 2) * A(2, 1) - A(0, 1) * A(2, 2)) * inv;
-    out.L[1][1] = (A(0, 0) * A(2, 2) - A(0, 2) * A(2, 0)) * inv;
-    out.L[2][1] = (A(0, 1) * A(2, 0) - A(0, 0) * A(2, 1)) * inv;
-    out.L[0][2] = (A(0, 1) * A(1, 2) - A(0, 2) * A(1, 1)) * inv;
-    out.L[1][2] = (A(0, 2) * A(1, 0) - A(0, 0) * A(1, 2)) * inv;
-    out.L[2][2] = (A(0, 0) * A(1, 1) - A(0, 1) * A(1, 0)) * inv;
-  }
-  out.applied = true;
+  out.applied = invert_in_dim(A, dim, out.L);  // nothing written when it fails: L = I
   return out;
 }
 

@@ -31,6 +31,7 @@ struct ModelContext {
   const class Registry* registry = nullptr;
   std::vector<std::string> materials;  // the case's material names, in index order (may be empty)
   std::vector<double> specific_heats;  // their specific heats [J/(kg K)], 0 where unknown
+  std::vector<std::string> strengths;  // their strength models, "" for a fluid
 };
 
 class Registry {

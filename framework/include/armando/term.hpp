@@ -25,6 +25,18 @@ class Term {
   static constexpr const char* category = "term";
   virtual ~Term() = default;
 
+  // Once, when the simulation is built (fresh or restarted), after the particles exist: a
+  // term that keeps a per-particle state of its own registers it as extra fields here (a
+  // checkpointed field restored from a checkpoint is already there and must be kept).
+  virtual void register_fields(ParticleSet& ps) { (void)ps; }
+
+  // A term whose state defines the density of every real particle (the total-Lagrangian
+  // solid, which refuses fluids: rho = rho0/det F) sets it here, once per evaluation, before
+  // the EOS reads rho, and gives Rates::drhodt in apply(); the density scheme's summation and
+  // continuity rate are then skipped (and the pair gather, when no term is pairwise).
+  virtual bool sets_density() const { return false; }
+  virtual void set_density(ParticleSet& ps, const StepContext& ctx) { (void)ps, (void)ctx; }
+
   // Once per evaluation, before any particle is visited (size scratch arrays to ps.size()).
   virtual void begin(const StepContext& ctx) { (void)ctx; }
 
@@ -103,6 +115,13 @@ class Term {
   // such terms in one case would count the pressure twice, so the case is refused
   // (check_pressure_force, term_overlap.hpp).
   virtual bool adds_pressure_force() const { return false; }
+
+  // True for a term that carries particles off their own velocity (XSPH, particle
+  // shifting: Rates::xsph), and for one whose state needs x to be the time integral of v
+  // (the total-Lagrangian solid: F from the displacements, Fdot from the velocities). The
+  // two in one case are refused (check_material_motion, term_overlap.hpp).
+  virtual bool drifts_particles() const { return false; }
+  virtual bool needs_material_motion() const { return false; }
 
   // Limit on dt from this term (force condition etc.); +inf when it sets none.
   virtual double max_dt(const StepContext& ctx, const Rates& rates) const;

@@ -16,4 +16,9 @@ namespace armando {
 // `terms` are the built models of c.terms, in order.
 void check_pressure_force(const Case& c, const std::vector<std::shared_ptr<Term>>& terms);
 
+// A term that drifts particles off their velocity (Term::drifts_particles: xsph,
+// particle_shifting) beside one that needs x to follow v (Term::needs_material_motion: the
+// total-Lagrangian solid): InputError at the drifting term's place, naming both.
+void check_material_motion(const Case& c, const std::vector<std::shared_ptr<Term>>& terms);
+
 }  // namespace armando
