@@ -14,8 +14,8 @@ density: continuity
 smoothing: constant
 integrator: leapfrog
 time:
-  dt: 5.0e-6         # measured: 7.5e-6 s grows (the surface particles' stiffness), 5e-6 s holds
-  steps: 280000      # 1.4 s = 5.5 thin-plate periods
+  dt: 2.5e-6         # leap-frog: 7.5e-6 s and 5e-6 s grow at the free corners, 2.5e-6 s holds
+  steps: 560000      # 1.4 s = 5.5 thin-plate periods
 materials:
   plate:
     eos: polynomial
@@ -47,4 +47,4 @@ output:
   probes:
     - {name: root, type: point, at: [0.05, 0.0], every: 50}
   writers:
-    - {type: csv, every: 280000}
+    - {type: csv, every: 560000}

@@ -4,12 +4,17 @@
 // (the reference fields X0, V0, h0 are checkpointed and the bonds rebuilt from them).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <map>
 #include <string>
 
+#include "csv_column.hpp"
 #include "run_command.hpp"
 
 namespace fs = std::filesystem;
 using armando::testing::armando_exe;
+using armando::testing::column;
 using armando::testing::fresh_scratch;
 using armando::testing::read_text;
 using armando::testing::run_command;
@@ -19,10 +24,13 @@ namespace {
 
 // A 2D steel block with a heated core (about 2 GPa of thermal pressure: it yields).
 std::string block_case(const std::string& extra_material, const std::string& terms,
-                       long checkpoint_every = 0) {
+                       long checkpoint_every = 0, const std::string& nnps = "linked_list",
+                       const std::string& fields = "") {
   return R"(name: block
 dimension: 2
 density: continuity
+nnps: )" +
+         nnps + R"(
 time: {dt: 5.0e-9, steps: 40}
 materials:
   steel:
@@ -42,7 +50,8 @@ output:
   checkpoint: true
   checkpoint_every: )" +
          std::to_string(checkpoint_every) + R"(
-  writers: [{type: csv, every: 40}]
+  writers: [{type: csv, every: 40)" +
+         fields + R"(}]
 )";
 }
 
@@ -64,7 +73,7 @@ TEST(TotalLagrangianInput, TheBlockIsAccepted) {
 TEST(TotalLagrangianInput, AFluidMaterialIsRefused) {
   const auto r = check("fluid", block_case("  water: {eos: tait, rho0: 1000, c0: 50}\n", tl));
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_NE(r.err.find("case.yaml:17"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("case.yaml:18"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("material 'water' has no strength"), std::string::npos) << r.err;
 }
 
@@ -73,12 +82,12 @@ TEST(TotalLagrangianInput, XsphAndShiftingAreRefusedAtTheirLine) {
     const std::string text = block_case("", tl + "\n  - {type: " + drift + "}");
     const auto r = check(drift, text);
     EXPECT_EQ(r.exit_code, 2) << r.err;
-    EXPECT_NE(r.err.find("case.yaml:18"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("case.yaml:19"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("terms[2].type: term '" + std::string(drift) +
                          "' moves particles off their own velocity"),
               std::string::npos)
         << r.err;
-    EXPECT_NE(r.err.find("'total_lagrangian' (terms[0], line 16)"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("'total_lagrangian' (terms[0], line 17)"), std::string::npos) << r.err;
     // The run refuses it too, before any step.
     const fs::path d = fresh_scratch("armando_tlsph_input", std::string(drift) + "_run");
     const fs::path c = write_text(d / "case.yaml", text);
@@ -110,4 +119,35 @@ TEST(TotalLagrangianInput, RestartFromACheckpointContinuesBitForBit) {
   EXPECT_EQ(a, b);
   // The core yields: some particle carries plastic strain (the column is not all zero).
   EXPECT_NE(a.find("plastic_strain"), std::string::npos);
+}
+
+// Reordering the particles for locality permutes X0, V0, h0 with them and rebuilds the bonds:
+// the run is the unreordered one to rounding (the sums run in another order).
+TEST(TotalLagrangianInput, ReorderingRebuildsTheSameBonds) {
+  const fs::path d = fresh_scratch("armando_tlsph_input", "reorder");
+  std::map<std::string, std::string> out;
+  for (const char* nnps : {"linked_list", "{type: linked_list, reorder_every: 7}"}) {
+    const std::string name = out.empty() ? "plain" : "reordered";
+    const fs::path c =
+        write_text(d / (name + ".yaml"),
+                   block_case("", tl, 0, nnps, ", fields: [id, position, velocity, p, S_xy]"));
+    const auto r = run_command(armando_exe() + " run " + c.string() + " --quiet --output " +
+                               (d / name).string());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    out[name] = read_text(d / name / "block_000040.csv");
+  }
+  for (const char* field : {"x", "y", "vx", "vy", "S_xy", "p"}) {
+    const auto ia = column(out["plain"], "id"), ib = column(out["reordered"], "id");
+    const auto a = column(out["plain"], field), b = column(out["reordered"], field);
+    ASSERT_EQ(a.size(), b.size());
+    std::map<double, double> by_id;
+    for (std::size_t k = 0; k < a.size(); ++k) by_id[ia[k]] = a[k];
+    double diff = 0, scale = 0;
+    for (std::size_t k = 0; k < b.size(); ++k) {
+      diff = std::max(diff, std::abs(b[k] - by_id.at(ib[k])));
+      scale = std::max(scale, std::abs(b[k]));
+    }
+    EXPECT_GT(scale, 0.0) << field;
+    EXPECT_LE(diff, 1e-9 * scale) << field;
+  }
 }

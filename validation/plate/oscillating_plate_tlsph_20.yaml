@@ -9,8 +9,8 @@ density: continuity
 smoothing: constant
 integrator: leapfrog
 time:
-  dt: 2.5e-6         # half the 10-across step
-  steps: 560000      # 1.4 s = 5.5 thin-plate periods
+  dt: 1.25e-6        # half the 10-across step (leap-frog: 2.5e-6 s holds there, 5e-6 s grows)
+  steps: 1120000     # 1.4 s = 5.5 thin-plate periods
 materials:
   plate:
     eos: polynomial
@@ -38,9 +38,9 @@ terms:
   - {type: total_lagrangian}
 output:
   checkpoint: true
-  checkpoint_every: 40000
+  checkpoint_every: 80000
   statistics: {every: 25}
   probes:
     - {name: root, type: point, at: [0.05, 0.0], every: 50}
   writers:
-    - {type: csv, every: 560000}
+    - {type: csv, every: 1120000}
