@@ -34,7 +34,7 @@
 // hourglass forces' work is their heating), so the total energy balance holds. Every
 // material of the case must be a solid, and terms that move particles off their velocity
 // (xsph, particle_shifting) are refused (term_overlap.hpp). Ghost (mirror) particles are not
-// members: a ghost wall does not act on a TLSPH body.
+// members: a case whose boundaries make ghosts is refused at the first evaluation (exit 2).
 //
 // Time step: the elastic-wave limit courant h/(c_L + |v|), shortened by
 // s_full/(s_i + |c_i|) where a particle is stiffer than one inside the body (s_i =
@@ -133,6 +133,12 @@ class TotalLagrangianTerm final : public Term {
   // F, Fdot, J and rho = rho0/J of every member (the bonds are built first when the
   // particles changed places).
   void set_density(ParticleSet& ps, const StepContext& ctx) override {
+    if (ps.ghosts() > 0)
+      throw InputError(
+          "term 'total_lagrangian': the case's boundaries make ghost particles (mirror or "
+          "periodic images), which a total-Lagrangian body does not see (its bonds join real "
+          "particles only), so a ghost wall would not hold it; clamp it with fixed particles "
+          "(kind: wall) of its material instead, or use the 'stress' term");
     const std::size_t n = ps.n_real;
     const double* X0 = ps.field("X0").data.data();
     const double* V0 = ps.field("V0").data.data();

@@ -97,6 +97,21 @@ TEST(TotalLagrangianInput, XsphAndShiftingAreRefusedAtTheirLine) {
   }
 }
 
+// Ghost particles are not bonded: a ghost wall would let the body through, so the run stops
+// at its first evaluation with exit 2.
+TEST(TotalLagrangianInput, GhostBoundariesAreRefused) {
+  const fs::path d = fresh_scratch("armando_tlsph_input", "ghost");
+  std::string text = block_case("", tl);
+  text.replace(text.find("terms:"), 0,
+               "boundaries:\n  - {type: ghost, shape: box, min: [-0.0021, -0.0011], max: [0.0021, "
+               "0.0011]}\n");
+  const fs::path c = write_text(d / "case.yaml", text);
+  const auto r = run_command(armando_exe() + " run " + c.string() + " --quiet --output " +
+                             (d / "out").string());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("make ghost particles"), std::string::npos) << r.err;
+}
+
 TEST(TotalLagrangianInput, StressBesideItIsRefused) {
   const auto r = check("twice", block_case("", tl + "\n  - {type: stress}"));
   EXPECT_EQ(r.exit_code, 2) << r.err;
