@@ -139,7 +139,9 @@ void finish_block(const ParticleSet& ps, const KernelTable& kt, std::size_t i,
     for (std::size_t k = 0; k < n; ++k) {
       const double inv_h = GX[k];
       const double hd = power(inv_h);
-      const double g = GZ[k] * hd * inv_h * inv_h;
+      // Associated as gscale above: a pair's values do not depend on whether the other h
+      // of its block are equal (a half block of a rank's halo particle holds fewer).
+      const double g = GZ[k] * (hd * inv_h * inv_h);
       W[k] *= hd;
       GX[k] = DX[k] * g;
       GY[k] = DY[k] * g;

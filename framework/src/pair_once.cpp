@@ -29,27 +29,15 @@ std::string pair_once_refusal(const std::vector<std::shared_ptr<Term>>& terms,
   return {};
 }
 
-bool choose_pairs_once(const Params& nnps_params, const SourceLocation& where,
-                       const std::string& refusal, bool distributed, bool speaks) {
+bool choose_pairs_once(const Params& nnps_params, const std::string& refusal, bool speaks) {
   if (!nnps_params.has("pairs") || nnps_params.string("pairs") != "once") return false;
   const bool asked = nnps_params.given("pairs");
-  if (distributed) {
-    if (asked)
-      throw InputError(where,
-                       "nnps.pairs: once is not available under mpirun yet (a pair with a halo "
-                       "particle would need its share sent back to the owner); use pairs: gather");
-    if (speaks)
-      spdlog::info(
-          "nnps.pairs: gather under mpirun (each pair once needs a reverse halo exchange, not "
-          "built yet)");
-    return false;
-  }
   if (!asked && nnps_params.has("stored_list") && nnps_params.boolean("stored_list")) {
     if (speaks) spdlog::info("nnps.pairs: gather, which the stored list (stored_list) serves");
     return false;
   }
   if (refusal.empty()) return true;
-  if (asked)
+  if (asked && speaks)
     spdlog::warn("nnps.pairs: once: {}; the pair pass gathers each particle's whole block",
                  refusal);
   else if (speaks)
@@ -234,7 +222,8 @@ void PairOncePass::traverse(NeighbourSearch& nnps, const StepContext& ctx, Zero&
 
 PairOnceStats PairOncePass::run(NeighbourSearch& nnps, const StepContext& ctx,
                                 const std::vector<std::shared_ptr<Term>>& all_terms,
-                                const DensityScheme& density, bool with_density, Rates& rates) {
+                                const DensityScheme& density, bool with_density, Rates& rates,
+                                double* cost) {
   const ParticleSet& ps = ctx.ps;
   const std::size_t n_all = ps.size(), n_real = ps.n_real;
   Parts parts;
@@ -299,6 +288,7 @@ PairOnceStats PairOncePass::run(NeighbourSearch& nnps, const StepContext& ctx,
     for (std::size_t t = 0; t < parts.force.size(); ++t)
       if (parts.peak_of[t] != nullptr) parts.peak_of[t][i] = keep ? peaks_[t][i] : 0.0;
     const auto c = static_cast<std::size_t>(ti[5]);
+    if (cost != nullptr) cost[i] = 1.0 + ti[5];
     pairs += ti[5];  // whole numbers: exact in any order
     fewest = std::min(fewest, c);
     most = std::max(most, c);

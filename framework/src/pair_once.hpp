@@ -37,12 +37,11 @@ std::string pair_once_refusal(const std::vector<std::shared_ptr<Term>>& terms,
 
 // Whether a run takes each pair once, from the search's `pairs` parameter (nnps_params; a
 // search without it gathers) and pair_once_refusal(): `once`, the default, where every term
-// and the density have a pair form, the run is not distributed and the search does not keep
-// a stored list; else the gather pass, with a warning when `pairs: once` was given (an info
-// line when it was the default). `pairs: once` given under mpirun is bad input (no reverse
-// halo exchange yet), the default falls back there. `speaks`: this rank logs.
-bool choose_pairs_once(const Params& nnps_params, const SourceLocation& where,
-                       const std::string& refusal, bool distributed, bool speaks);
+// and the density have a pair form and the search does not keep a stored list; else the
+// gather pass, with a warning when `pairs: once` was given (an info line when it was the
+// default). The same under mpirun: a rank takes every pair with one of its own particles, a
+// pair across a cut on both ranks (docs/mpi.md). `speaks`: this rank logs.
+bool choose_pairs_once(const Params& nnps_params, const std::string& refusal, bool speaks);
 
 struct PairOnceStats {
   double pairs = 0;  // neighbour pairs of the real particles, counted from both sides
@@ -55,10 +54,11 @@ class PairOncePass {
   ~PairOncePass();
   // Fills rates.a, dedt, xsph and drhodt (with_density; else 0) of the real particles, and
   // the terms' pair_peaks(). The density scheme's diffusion is added when it is a continuity
-  // scheme with has_pair_diffusion().
+  // scheme with has_pair_diffusion(). `cost` (optional): each real particle's neighbour count
+  // plus one, the balance's weight.
   PairOnceStats run(NeighbourSearch& nnps, const StepContext& ctx,
                     const std::vector<std::shared_ptr<Term>>& terms, const DensityScheme& density,
-                    bool with_density, Rates& rates);
+                    bool with_density, Rates& rates, double* cost = nullptr);
   // The summation density of the real particles into rho[0, n_real); false (nothing done)
   // when the scheme has no pair form (summation_weights().count == 0).
   bool summation(NeighbourSearch& nnps, const StepContext& ctx, const DensityScheme& density,

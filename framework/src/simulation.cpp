@@ -144,8 +144,7 @@ Simulation::Simulation(const Case& c, Registry& reg, const RunOptions& opt) : ca
     for (const auto& t : c.terms) names.push_back(t.type + " (" + t.path + ")");
     const std::string why =
         pair_once_refusal(terms_, names, *density_, !density_->is_summation() || need_rate_for_h_);
-    if (choose_pairs_once(c.nnps.params, c.nnps.where, why, domain_->distributed(),
-                          parallel::rank() == 0))
+    if (choose_pairs_once(c.nnps.params, why, parallel::rank() == 0))
       pair_once_ = std::make_unique<PairOncePass>();
   }
 
@@ -447,8 +446,8 @@ void Simulation::evaluate(double t, double dt) {
   // Under mpirun each particle's cost, for the balance (a whole number: sums are exact).
   double* const cost = domain_->distributed() ? (cost_.resize(n_real), cost_.data()) : nullptr;
   if (pair_once_) {
-    const PairOnceStats st =
-        pair_once_->run(*nnps_, ctx, terms_, *density_, rate_density || need_rate_for_h_, rates_);
+    const PairOnceStats st = pair_once_->run(*nnps_, ctx, terms_, *density_,
+                                             rate_density || need_rate_for_h_, rates_, cost);
     scratch[0].pairs = st.pairs;
     scratch[0].fewest = st.fewest;
     scratch[0].most = st.most;

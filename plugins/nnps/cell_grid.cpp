@@ -111,7 +111,7 @@ void CellGrid::build(const ParticleSet& ps, std::size_t count, int dim, const Bo
     }
   for (int d = 0; d < 3; ++d) {
     if (d >= dim || count == 0) first[d] = last[d] = 0;
-    off[d] = first[d];
+    off[d] = off_[d] = first[d];
     n_[d] = last[d] - first[d] + 1;
   }
   const std::size_t ncells = static_cast<std::size_t>(n_[0]) * static_cast<std::size_t>(n_[1]) *

@@ -57,6 +57,9 @@ class CellGrid {
   double edge() const { return edge_; }
   // Cells along axis d (1 beyond dim), and the first slot of cell c (c = cells(): the end).
   int cells_along(int d) const { return n_[d]; }
+  // This grid's first cell along axis d in the whole box's grid (0 unless the particles fill
+  // only part of the box: one rank's share).
+  int first_cell(int d) const { return off_[d]; }
   std::uint32_t cell_start(std::size_t c) const { return start_[c]; }
   // The reach of for_each_range() in whole cells along an axis, for a reach [m].
   int reach_cells(double reach) const {
@@ -71,7 +74,8 @@ class CellGrid {
   void order_cells_by_id(const ParticleSet& ps);
 
   int dim_ = 3;
-  int n_[3] = {1, 1, 1};  // cells per axis
+  int n_[3] = {1, 1, 1};    // cells per axis
+  int off_[3] = {0, 0, 0};  // first cell per axis in the whole box's grid
   double lo_[3] = {0.0, 0.0, 0.0};
   double edge_ = 1.0;
   double inv_edge_ = 1.0;

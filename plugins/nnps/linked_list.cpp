@@ -63,10 +63,10 @@ class LinkedList final : public NeighbourSearch {
             .def(false),
         ParamSpec::choice("pairs", {"gather", "once"},
                           "pair pass: once (each pair once, added to both particles; same rates "
-                          "to round-off, bit for bit on any thread count) or gather (each "
-                          "particle sums its whole block, every pair visited from both sides). "
-                          "Default once, with gather where a term or the density has no pair "
-                          "form, under mpirun and with stored_list (an info line says why)")
+                          "to round-off, bit for bit on any thread count and rank count) or "
+                          "gather (each particle sums its whole block, every pair visited from "
+                          "both sides). Default once, with gather where a term or the density "
+                          "has no pair form and with stored_list (an info line says why)")
             .def("once"),
         ParamSpec::integer("reorder_every",
                            "sort the particles in cell order every this many steps for memory "
@@ -89,6 +89,7 @@ class LinkedList final : public NeighbourSearch {
     const bool framed = ps.frame.set;
     const double hmax = framed ? ps.frame.h_max : nnps::max_h(ps, n);
     guard_.record(ps, kappa, skin_fraction_ * hmax, framed ? nnps::max_h(ps, n) : hmax);
+    build_h_max_ = hmax;
     const double support = kappa * hmax + guard_.skin();
     nnps::Box box = nnps::bounding_box(ps, n, ps.dim);
     if (framed)
@@ -187,8 +188,11 @@ class LinkedList final : public NeighbourSearch {
     double h_top = 0.0;
 #pragma omp parallel for schedule(static) reduction(max : h_top) if (n > 4096)
     for (std::size_t k = 0; k < n; ++k) h_top = h[k] > h_top ? h[k] : h_top;
+    // A rank of a distributed run takes the whole run's h (the frame, and the build's), so
+    // that its slabs are the serial run's.
+    if (ps.frame.set) h_top = ps.frame.h_max;
     const int thickness =
-        grid_.reach_cells(0.5 * guard_.kappa() * (h_top + guard_.h_max()) + guard_.skin());
+        grid_.reach_cells(0.5 * guard_.kappa() * (h_top + build_h_max_) + guard_.skin());
     if (schedule_generation_ != generation_ || thickness > schedule_thickness_) {
       nnps::make_pair_schedule(grid_, dim_, thickness, schedule_);
       schedule_generation_ = generation_;
@@ -308,6 +312,7 @@ class LinkedList final : public NeighbourSearch {
   PairSchedule schedule_;
   long schedule_generation_ = -1;
   int schedule_thickness_ = 0;
+  double build_h_max_ = 0.0;       // the largest h at the build (the whole run's when framed)
   std::vector<double> build_h_;    // h in slot order at the build, until update_list()
   std::vector<double> list_h_;     // h in slot order when list_ was built
   long evaluations_of_build_ = 0;  // prepare() calls since the last build

@@ -9,9 +9,14 @@ void make_pair_schedule(const CellGrid& grid, int dim, int thickness, PairSchedu
   const int t = std::max(thickness, 1);
   const int axis_a = dim - 1, axis_b = dim - 2;  // axis_b < 0 in 1D: one strip
   const int n0 = grid.cells_along(0), n1 = grid.cells_along(1);
-  const int na = (grid.cells_along(axis_a) + t - 1) / t;
-  const int nb = axis_b >= 0 ? (grid.cells_along(axis_b) + t - 1) / t : 1;
-  const auto colour = [](int a, int b) { return (a % 2) * 3 + b % 3; };
+  // Slabs and strips are cut from the whole box's grid (a rank's grid is a part of it), so
+  // every particle has the item and colour it has in the serial run.
+  const int a0 = grid.first_cell(axis_a) / t;
+  const int b0 = axis_b >= 0 ? grid.first_cell(axis_b) / t : 0;
+  const int na = (grid.first_cell(axis_a) + grid.cells_along(axis_a) - 1) / t - a0 + 1;
+  const int nb =
+      axis_b >= 0 ? (grid.first_cell(axis_b) + grid.cells_along(axis_b) - 1) / t - b0 + 1 : 1;
+  const auto colour = [a0, b0](int a, int b) { return ((a0 + a) % 2) * 3 + (b0 + b) % 3; };
 
   // Items numbered colour by colour, (a, b) in order within a colour.
   std::vector<std::uint32_t> item_of(static_cast<std::size_t>(na) * static_cast<std::size_t>(nb));
@@ -33,7 +38,8 @@ void make_pair_schedule(const CellGrid& grid, int dim, int thickness, PairSchedu
         static_cast<int>(cell % static_cast<std::size_t>(n0)),
         static_cast<int>((cell / static_cast<std::size_t>(n0)) % static_cast<std::size_t>(n1)),
         static_cast<int>(cell / (static_cast<std::size_t>(n0) * static_cast<std::size_t>(n1)))};
-    const int a = x[axis_a] / t, b = axis_b >= 0 ? x[axis_b] / t : 0;
+    const int a = (grid.first_cell(axis_a) + x[axis_a]) / t - a0;
+    const int b = axis_b >= 0 ? (grid.first_cell(axis_b) + x[axis_b]) / t - b0 : 0;
     return item_of[static_cast<std::size_t>(a) * static_cast<std::size_t>(nb) +
                    static_cast<std::size_t>(b)];
   };

@@ -5,9 +5,11 @@ field by field (particles matched by id) and check the decomposition did its wor
   compare_ranks.py --app ARMANDO --mpirun MPIEXEC --case CASE.yaml --out DIR
                    [--steps 60] [--ranks 1 2 3 4] [--set KEY=VALUE ...] [--tolerance 0]
 
-Tolerance 0 means bit for bit. Every run takes the gather pass (nnps.pairs=gather): under
-mpirun the pairs are gathered (each pair once has no reverse halo yet), so the serial
-reference gathers too. With more than one rank the run must have migrated particles
+Tolerance 0 means bit for bit. Every run takes the gather pass (nnps.pairs=gather), or with
+--pairs once each pair once (--pairs default: the case's choice, once where every term has
+a pair form); then the serial run is also made with the gather pass and must differ from
+the once run (the two sum in different orders), so that an equality of the distributed
+runs with the serial once run shows they took each pair once too. With more than one rank the run must have migrated particles
 across subdomains and re-balanced at least once (run summary, --summary-json). No rank of a
 fresh setup on N ranks may build more than its part of each of the R particle regions
 (summary's parallel.setup_built: at most N_particles / N + R, a region's part being
@@ -136,6 +138,8 @@ def main():
                          "after the first cut (which falls between lattice planes)")
     ap.add_argument("--setup-only", action="store_true",
                     help="a few steps to check a setup path: no crossing or re-balance needed")
+    ap.add_argument("--pairs", choices=["gather", "once", "default"], default="gather",
+                    help="nnps.pairs of every run (default: not set, the case's choice)")
     ap.add_argument("--whole-setup", action="store_true",
                     help="the case's setup needs every particle (a ghost boundary's "
                          "regularise): every rank must build the whole set, then keep its share")
@@ -149,7 +153,7 @@ def main():
                          "particles (the bisection's cut falls between particles)")
     a = ap.parse_args()
     env = mpi_script.rank_env()
-    sets = ["--set", "nnps.pairs=gather"]
+    sets = [] if a.pairs == "default" else ["--set", "nnps.pairs=" + a.pairs]
     for s in a.set:
         sets += ["--set", s]
     common = [a.case, "--steps", str(a.steps), "--overwrite", "--quiet"] + sets
@@ -157,6 +161,13 @@ def main():
     run([a.app, "run"] + common + ["--output", ref_dir,
                                    "--summary-json", os.path.join(a.out, "serial.json")], env)
     ref = load(final_checkpoint(ref_dir))
+    if a.pairs != "gather":
+        gather_dir = os.path.join(a.out, "serial_gather")
+        run([a.app, "run"] + common + ["--set", "nnps.pairs=gather", "--output", gather_dir], env)
+        if not compare(ref, load(final_checkpoint(gather_dir)), 0.0)[0]:
+            sys.exit("FAIL: the serial run with nnps.pairs=%s equals the gather run bit for bit: "
+                     "it did not take each pair once, or this case cannot tell" % a.pairs)
+        print("serial: each pair once differs from the gather pass in the last bits, as it must")
     case_text = ref["checkpoint@case_text"]
     regions = len(yaml.safe_load(case_text.decode() if isinstance(case_text, bytes)
                                  else str(case_text))["particles"])

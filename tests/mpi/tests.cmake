@@ -163,22 +163,50 @@ if(ARMANDO_MPI)
                    --output "${CMAKE_BINARY_DIR}/mpi_tests/undeclared_prepass" --overwrite
                    "--set=plugins=[$<TARGET_FILE:undeclared_prepass_plugin>]"
                    --set terms.2.type=undeclared_prepass)
-  # Each pair once (nnps pairs: once) has no reverse halo yet: refused on ranks when asked for
-  # (exit 2, naming why); the default (once) falls back to the gather pass there, saying so.
-  add_test(NAME mpi_pairs_default_gathers
-           COMMAND bash -c "out=$(\"$@\" 2>&1); rc=$?; printf '%s\\n' \"$out\"; test $rc -eq 0 && grep -q \"nnps.pairs: gather under mpirun\" <<< \"$out\"" _
-                   "${MPIEXEC_EXECUTABLE}" --allow-run-as-root --oversubscribe -np 2
-                   $<TARGET_FILE:armando> run "${CMAKE_SOURCE_DIR}/configs/dam_break_2d_ghost.yaml"
-                   --steps 1 --output "${CMAKE_BINARY_DIR}/mpi_tests/pairs_default" --overwrite
-                   --set output.writers=[])
-  set_tests_properties(mpi_pairs_default_gathers PROPERTIES LABELS mpi TIMEOUT 600 PROCESSORS 2)
-  add_test(NAME mpi_pairs_once_refused
-           COMMAND bash -c "out=$(\"$@\" 2>&1); rc=$?; printf '%s\\n' \"$out\"; test $rc -eq 2 && grep -q \"nnps.pairs: once is not available under mpirun\" <<< \"$out\"" _
-                   "${MPIEXEC_EXECUTABLE}" --allow-run-as-root --oversubscribe -np 2
-                   $<TARGET_FILE:armando> run "${CMAKE_SOURCE_DIR}/configs/dam_break_2d_ghost.yaml"
-                   --steps 1 --output "${CMAKE_BINARY_DIR}/mpi_tests/pairs_once" --overwrite
-                   "--set=nnps={type: linked_list, pairs: once}")
-  set_tests_properties(mpi_pairs_once_refused PROPERTIES LABELS mpi TIMEOUT 600 PROCESSORS 2)
+  # Each pair once (nnps pairs: once, the default where every term has a pair form) under
+  # mpirun: a rank takes every pair with one of its particles, a pair across a cut on both
+  # ranks, and keeps only its own particles' shares (no reverse halo); the pairs of each
+  # particle add in the serial run's order (the schedule's slabs and colours cut from the
+  # whole run's grid), so the runs equal the serial once run bit for bit (and differ from
+  # the gather pass, checked). The mercury cylinder (artificial viscosity), the 3D dam-break
+  # slice (fixed walls), the Sod tube (summation density in pairs, signal viscosity with its
+  # heat part) with a restart of a 3-rank checkpoint on 2 and 1, and the 2D ghost-walled dam
+  # break (the default choice, continuity and summation). The default `pairs` of the other
+  # tests is gather (compare_ranks.py), so both passes are tested across ranks.
+  add_test(NAME mpi_pairs_once_mercury_ranks COMMAND ${_cmp} --pairs once
+           --case "${CMAKE_SOURCE_DIR}/configs/mercury_cylinder_3d.yaml" --steps 60
+           --out "${CMAKE_BINARY_DIR}/mpi_tests/pairs_once_mercury" ${_balance}
+           --set particles.0.dx=2.0e-3 --set particles.0.length=0.04
+           "--set=particles.0.heat_centre=[0.0, 0.0, 0.015]"
+           "--set=particles.0.heat_axis=[1.0, 0.0, 0.0]" --set output.writers=[])
+  add_test(NAME mpi_pairs_once_dam_break_slice_ranks COMMAND ${_cmp} --pairs once
+           --case "${_mpi_dir}/dam_break_slice.yaml" --steps 100 --ranks 2 4
+           --out "${CMAKE_BINARY_DIR}/mpi_tests/pairs_once_dam_break_slice" ${_balance})
+  add_test(NAME mpi_pairs_once_sod_ranks COMMAND ${_cmp} --pairs once
+           --case "${CMAKE_SOURCE_DIR}/configs/sod.yaml" --steps 60 --ranks 2 3 4
+           --out "${CMAKE_BINARY_DIR}/mpi_tests/pairs_once_sod" ${_balance}
+           --restart-from 3 --restart-with 2 1 --restart-step 30)
+  add_test(NAME mpi_pairs_once_ghost_walls_ranks COMMAND ${_cmp} --pairs default
+           --case "${_ghost_case}" --steps 100 --ranks 2 3 4
+           --out "${CMAKE_BINARY_DIR}/mpi_tests/pairs_once_ghost_walls" ${_balance}
+           --set particles.0.dx=0.01 --set boundaries.0.slip=no --set output.writers=[])
+  add_test(NAME mpi_pairs_once_ghost_walls_summation_ranks COMMAND ${_cmp} --pairs default
+           --case "${_ghost_case}" --steps 100 --ranks 3 4
+           --out "${CMAKE_BINARY_DIR}/mpi_tests/pairs_once_ghost_walls_summation" ${_balance}
+           --set particles.0.dx=0.01 --set boundaries.0.slip=no --set output.writers=[]
+           --set density=summation)
+  # Variable h (Sedov 2D, smoothing from the density, coarsened to dx = 4 cm: 489
+  # particles): blocks of unequal h, whose pair values must not depend on the other h a
+  # (half) block holds.
+  add_test(NAME mpi_pairs_once_sedov_ranks COMMAND ${_cmp} --pairs once
+           --case "${CMAKE_SOURCE_DIR}/configs/sedov_2d.yaml" --steps 200 --ranks 2 3 4
+           --out "${CMAKE_BINARY_DIR}/mpi_tests/pairs_once_sedov" ${_balance}
+           --set particles.0.dx=0.04 --set particles.0.heat_sigma=0.06 --set output.writers=[])
+  set_tests_properties(mpi_pairs_once_mercury_ranks mpi_pairs_once_dam_break_slice_ranks
+                       mpi_pairs_once_sedov_ranks
+                       mpi_pairs_once_sod_ranks mpi_pairs_once_ghost_walls_ranks
+                       mpi_pairs_once_ghost_walls_summation_ranks
+                       PROPERTIES LABELS mpi TIMEOUT 600 PROCESSORS 2)
   # The setup's memory check adds the shares of a node's ranks (MPI_COMM_TYPE_SHARED) and
   # compares the sum with the node's memory, declared by ARMANDO_NODE_MEMORY here: refused
   # (exit 2, naming the node and the figures) or run, on either side of the figures; with
