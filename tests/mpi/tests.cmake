@@ -202,8 +202,17 @@ if(ARMANDO_MPI)
            --case "${CMAKE_SOURCE_DIR}/configs/sedov_2d.yaml" --steps 200 --ranks 2 3 4
            --out "${CMAKE_BINARY_DIR}/mpi_tests/pairs_once_sedov" ${_balance}
            --set particles.0.dx=0.04 --set particles.0.heat_sigma=0.06 --set output.writers=[])
+  # Where bit for bit is not reached (docs/mpi.md, "Same answer"): h from the density and
+  # the grid rebuilt only every 5 steps (nnps.refresh: 5), so that a rank rebuilds at other
+  # steps than the serial run, on the cells of another largest h: round-off, bounded here
+  # by 1e-13 of each field's largest value over 100 steps (measured 2.9e-15).
+  add_test(NAME mpi_variable_h_refresh_within_bound COMMAND ${_cmp} --pairs once
+           --case "${CMAKE_SOURCE_DIR}/configs/sedov_2d.yaml" --steps 100 --ranks 2 3
+           --tolerance 1e-13 --out "${CMAKE_BINARY_DIR}/mpi_tests/variable_h_refresh"
+           ${_balance} --set particles.0.dx=0.04 --set particles.0.heat_sigma=0.06
+           --set output.writers=[] --set nnps.refresh=5)
   set_tests_properties(mpi_pairs_once_mercury_ranks mpi_pairs_once_dam_break_slice_ranks
-                       mpi_pairs_once_sedov_ranks
+                       mpi_pairs_once_sedov_ranks mpi_variable_h_refresh_within_bound
                        mpi_pairs_once_sod_ranks mpi_pairs_once_ghost_walls_ranks
                        mpi_pairs_once_ghost_walls_summation_ranks
                        PROPERTIES LABELS mpi TIMEOUT 600 PROCESSORS 2)
