@@ -6,6 +6,7 @@
 // inviscid shallow-water front, a + 2 sqrt(g H) t = 0.38 m, is an upper bound.
 #include <gtest/gtest.h>
 #include <omp.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -53,11 +54,14 @@ TEST(KernelDamBreak, EveryKernelRunsTheDamBreak) {
   armando::Registry& reg = armando::global_registry();
   const auto names = reg.names("kernel");
   ASSERT_GE(names.size(), 5u);
+  // One folder per process: test runs of other build trees share the temporary directory.
+  const fs::path root =
+      fs::temp_directory_path() / ("armando_kernel_dam_break_" + std::to_string(::getpid()));
   for (const std::string& k : names) {
     const armando::Case c =
         armando::load_case_text(dam_break(k), fs::temp_directory_path(), {}, reg);
     armando::RunOptions opt;
-    opt.output_dir = fs::temp_directory_path() / ("armando_kernel_dam_break_" + k);
+    opt.output_dir = root / k;
     opt.quiet = true;
     armando::Simulation sim(c, reg, opt);
     const auto& ps = sim.particles();
@@ -83,6 +87,7 @@ TEST(KernelDamBreak, EveryKernelRunsTheDamBreak) {
     EXPECT_LT(front, 0.25) << k;
     fs::remove_all(opt.output_dir);
   }
+  fs::remove_all(root);
 }
 
 }  // namespace
