@@ -44,9 +44,7 @@ output:
 }
 
 armando::testing::CommandResult check(const std::string& name, const std::string& text) {
-  const fs::path d = fresh_scratch("armando_strength_input", name);
-  const fs::path c = write_text(d / "case.yaml", text);
-  return run_command(armando_exe() + " check " + c.string());
+  return armando::testing::check_case("armando_strength_input", name, text);
 }
 
 const std::string stress_terms = "[{type: stress}]";

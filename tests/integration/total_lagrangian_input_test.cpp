@@ -56,9 +56,7 @@ output:
 }
 
 armando::testing::CommandResult check(const std::string& name, const std::string& text) {
-  const fs::path d = fresh_scratch("armando_tlsph_input", name);
-  const fs::path c = write_text(d / "case.yaml", text);
-  return run_command(armando_exe() + " check " + c.string());
+  return armando::testing::check_case("armando_tlsph_input", name, text);
 }
 
 const std::string tl = "\n  - {type: total_lagrangian}\n  - {type: artificial_viscosity}";

@@ -62,6 +62,13 @@ inline std::filesystem::path fresh_scratch(const std::string& group, const std::
   return d;
 }
 
+// `armando check` of a case text written to case.yaml in a fresh scratch folder.
+inline CommandResult check_case(const std::string& group, const std::string& name,
+                                const std::string& text) {
+  const std::filesystem::path c = write_text(fresh_scratch(group, name) / "case.yaml", text);
+  return run_command(armando_exe() + " check " + c.string());
+}
+
 // Start `armando run CASE --output OUT --quiet [extra]` in the background (one thread);
 // returns its pid, for tests that signal a live run.
 inline pid_t spawn_run(const std::filesystem::path& case_file, const std::filesystem::path& out,
