@@ -512,6 +512,29 @@ cases:
       instability loses its bending energy, a blown-up one gains).
     quick: false                    # 186,667 steps: the full suite only
 
+  - name: oscillating_plate_tlsph_2d
+    description: >
+      The oscillating plate of oscillating_plate_2d (same layout, clamp, mode and theory,
+      T = 0.2541 s) in the total-Lagrangian form (issue 17): total_lagrangian term
+      (reference neighbours, Bonet-Lok corrected gradient, PK1 stress, hourglass control
+      alpha 10), no artificial stress, no artificial viscosity; leap-frog dt 2.5e-6 s,
+      560,000 steps (5.5 periods).
+    config: configs/oscillating_plate_tlsph_2d.yaml
+    snapshot: "*_560000.csv"
+    compare: validation/plate/compare_plate.py
+    args: ["{out}/probe_root.csv", "{out}/statistics.csv", "--max-period-error", "0.05",
+           "--min-periods", "5", "--json", "{json}", "--plot", "{plot}",
+           "--case", "oscillating_plate_tlsph_2d"]
+    tolerance: >-
+      5 % on the period (the issue's; oscillating_plate_2d has the theory's limits).
+      Measured -3.60 % over 5.5 periods, the last kinetic-energy peak 0.999 of the first,
+      total energy +0.03 %: no tensile instability and no dissipation. The period is the
+      layout's mass (11 rows of dx weigh as H + dx, +4.9 %) against the hourglass
+      control's stiffening (alpha 0: the first quarter period -0.4 %, alpha 10 -3.6 %); at
+      20 across the first quarter period is +0.29 % (validation/plate/README.md,
+      "Total-Lagrangian"). Stability: 5 full periods, last/first peak within 0.3-1.1.
+    quick: false                    # 560,000 steps: the full suite only
+
   - name: taylor_bar_copper
     description: >
       Taylor bar (issue 17): an OFHC copper rod, L0 25.4 mm, D0 7.62 mm, at 190 m/s onto a
