@@ -274,13 +274,17 @@ PairOnceStats PairOncePass::run(NeighbourSearch& nnps, const StepContext& ctx,
   std::size_t fewest = SIZE_MAX, most = 0;
   const Kind* kind = ps.kind.data();
   const double* drift = parts.drift_at;
+  if (drift != nullptr && !rates.drift)
+    throw std::logic_error("nnps.pairs: once: a drift part without Rates::xsph (Term::drifts())");
+  const bool with_xsph = rates.drift;
 #pragma omp parallel for schedule(static) reduction(+ : pairs) reduction(min : fewest) \
     reduction(max : most)
   for (std::size_t i = 0; i < n_real; ++i) {
     const bool keep = moves(kind[i]);
     for (std::size_t d = 0; d < 3; ++d) {
       rates.a[d][i] = keep ? acc[kStride * i + d] : 0.0;
-      rates.xsph[d][i] = keep && drift != nullptr ? drift[kDriftStride * i + d] : 0.0;
+      if (with_xsph)
+        rates.xsph[d][i] = keep && drift != nullptr ? drift[kDriftStride * i + d] : 0.0;
     }
     const double* ti = acc + kStride * i;
     rates.dedt[i] = keep ? ti[3] : 0.0;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "armando/error.hpp"
+#include "kept_rates.hpp"
 
 namespace armando {
 
@@ -91,7 +92,7 @@ std::string case_differences(const std::string& checkpoint_case_text, const Case
 }
 
 void verify_restart(const std::filesystem::path& file, const CheckpointState& st,
-                    const ParticleSet& ps, const Case& c, bool anyway) {
+                    const ParticleSet& ps, const Case& c, bool anyway, bool all_rates) {
   if (ps.dim != c.dim)
     throw InputError("checkpoint " + file.string() + " is " + std::to_string(ps.dim) +
                      "D but the case is " + std::to_string(c.dim) + "D");
@@ -101,13 +102,14 @@ void verify_restart(const std::filesystem::path& file, const CheckpointState& st
   if (!diff.empty())
     throw InputError("checkpoint " + file.string() + " was written by a different case (" + diff +
                      " differ); give --restart-anyway to continue it with this case");
-  // The accelerations feed only the force condition of the next dt: not needed when the
-  // checkpoint holds that dt (a post-mortem leaves them out then) or repeats the first step.
+  // The accelerations feed the force condition of the next dt: not needed when the
+  // checkpoint holds that dt (a post-mortem leaves them out then) and the integrator does
+  // not read them, nor when it repeats the first step.
   const auto first = st.scalars.find("first_step");
   const bool first_step = first != st.scalars.end() && first->second != 0.0;
-  if (st.scalars.count("next_dt") || first_step) return;
-  for (int k = 0; k < 3; ++k) {
-    const std::string a = "rates.a" + std::to_string(k);
+  if (first_step || (st.scalars.count("next_dt") && !all_rates)) return;
+  for (std::size_t k = 0; k < (all_rates ? 5u : 3u); ++k) {
+    const std::string& a = kept_rate_name(k);
     if (!st.extra.count(a) || st.extra.at(a).size() != ps.n_real)
       throw InputError("checkpoint " + file.string() + " lacks '/checkpoint/extra/" + a +
                        "' for the " + std::to_string(ps.n_real) +

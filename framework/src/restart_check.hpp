@@ -22,10 +22,11 @@ void check_checkpoint_values(const std::filesystem::path& file, const Checkpoint
 // sections that differ ("materials, terms").
 std::string case_differences(const std::string& checkpoint_case_text, const Case& c);
 
-// Both checks above, the dimension, and the integrator's CFL state (rates.a*); `anyway`
+// Both checks above, the dimension, and the last rates (kept_rates.hpp: rates.a*, and with
+// `all_rates`, an integrator that reads_last_rates(), rates.dedt and rates.drhodt); `anyway`
 // (--restart-anyway) waives the case comparison and missing state, never bad values.
 void verify_restart(const std::filesystem::path& file, const CheckpointState& st,
-                    const ParticleSet& ps, const Case& c, bool anyway);
+                    const ParticleSet& ps, const Case& c, bool anyway, bool all_rates);
 // After the models registered their fields: each field they keep across a restart came
 // from the checkpoint (`restored`: its extra fields).
 void verify_restored_fields(const std::filesystem::path& file,

@@ -12,6 +12,7 @@
 #include <numeric>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 #include "armando/bucket_order.hpp"
 #include "armando/build_model.hpp"
@@ -36,6 +37,7 @@
 #include "armando/temperature.hpp"
 #include "armando/term_overlap.hpp"
 #include "armando/writer_fields.hpp"
+#include "kept_rates.hpp"
 #include "pair_once.hpp"
 #include "restart_check.hpp"
 #include "run_diagnostics.hpp"
@@ -101,6 +103,7 @@ Simulation::Simulation(const Case& c, Registry& reg, const RunOptions& opt) : ca
   smoothing_ = build<SmoothingUpdate>(c, c.smoothing, reg);
   need_rate_for_h_ = smoothing_->needs_density_rate();
   integrator_ = build<Integrator>(c, c.integrator, reg);
+  keep_rates_ = integrator_->reads_last_rates();
   for (const auto& m : c.materials) {
     eos_.push_back(build<Eos>(c, m.eos, reg));
     eos_raw_.push_back(eos_.back().get());
@@ -122,6 +125,8 @@ Simulation::Simulation(const Case& c, Registry& reg, const RunOptions& opt) : ca
     for (const auto& t : terms_) pair_terms = pair_terms || t->pairwise();
     gather_pass_ = pair_terms || need_rate_for_h_ || !density_by_term_;
   }
+  rates_.drift = false;  // xsph arrays only for a term that drifts (24 B a particle)
+  for (const auto& t : terms_) rates_.drift = rates_.drift || t->drifts();
   if (terms_.empty()) spdlog::warn("the case lists no terms: particles feel no force");
   domain_ = std::make_unique<parallel::Domain>(
       parallel::DomainSettings{
@@ -209,7 +214,7 @@ Simulation::Simulation(const Case& c, Registry& reg, const RunOptions& opt) : ca
     std::string bad;
     try {
       ps_ = read_checkpoint(opt.restart, st, {parallel::rank(), parallel::size()});
-      verify_restart(opt.restart, st, ps_, c, opt.restart_anyway);
+      verify_restart(opt.restart, st, ps_, c, opt.restart_anyway, keep_rates_);
     } catch (const InputError& e) {
       bad = e.what();
     }
@@ -310,11 +315,14 @@ Simulation::Simulation(const Case& c, Registry& reg, const RunOptions& opt) : ca
     writers_.push_back(aw);
   }
   rates_.resize(ps_.n_real);
-  // The force condition of the CFL rule reads the last rates: restore them bit for bit.
-  for (int k = 0; k < 3; ++k) {
-    const std::string a = "rates.a" + std::to_string(k);
-    if (restored_rates_.count(a) && restored_rates_[a].size() == ps_.n_real)
-      rates_.a[k] = restored_rates_[a];
+  // The force condition of the CFL rule and the leap-frog's predictor read the last rates:
+  // restore them bit for bit.
+  {
+    const auto kept = kept_rates(rates_, keep_rates_);
+    for (std::size_t k = 0; k < kept.size(); ++k) {
+      const auto it = restored_rates_.find(kept_rate_name(k));
+      if (it != restored_rates_.end() && it->second.size() == ps_.n_real) *kept[k] = it->second;
+    }
   }
   restored_rates_.clear();
   if (c.diagnostics.any() && parallel::rank() == 0)
@@ -453,33 +461,35 @@ void Simulation::evaluate(double t, double dt) {
     scratch[0].most = st.most;
   }
   // The gather pass (no particle when the once pass took the pairs).
-  for_each_block(*nnps_, ps_, table_, scratch, pair_once_ || !gather_pass_ ? 0 : n_real,
-                 [&](std::size_t i, const NeighbourBlock& b, Scratch& s) {
-                   s.pairs += static_cast<double>(b.n);
-                   if (cost) cost[i] = 1.0 + static_cast<double>(b.n);
-                   s.fewest = std::min(s.fewest, b.n);
-                   s.most = std::max(s.most, b.n);
-                   ParticleRates r;
-                   // Fixed particles (walls) keep their place and their energy: only their
-                   // density evolves (DualSPHysics's dynamic boundary), so the force terms,
-                   // whose results would be discarded, are not evaluated for them.
-                   if (moves(ps_.kind[i]))
-                     for (const auto& term : terms_)
-                       if (term->pairwise()) term->accumulate(i, b, ctx, r);
-                   if (rate_density) {
-                     r.drhodt = continuity->rate(i, b, ctx);
-                   } else if (need_rate_for_h_) {
-                     // dh/dt needs drho/dt even when density comes from summation: the
-                     // continuity estimate.
-                     r.drhodt = continuity_sum(ps_, b);
-                   }
-                   for (int k = 0; k < 3; ++k) {
-                     rates_.a[k][i] = r.a[k];
-                     rates_.xsph[k][i] = r.xsph[k];
-                   }
-                   rates_.dedt[i] = r.dedt;
-                   rates_.drhodt[i] = r.drhodt;
-                 });
+  for_each_block(
+      *nnps_, ps_, table_, scratch, pair_once_ || !gather_pass_ ? 0 : n_real,
+      [&](std::size_t i, const NeighbourBlock& b, Scratch& s) {
+        s.pairs += static_cast<double>(b.n);
+        if (cost) cost[i] = 1.0 + static_cast<double>(b.n);
+        s.fewest = std::min(s.fewest, b.n);
+        s.most = std::max(s.most, b.n);
+        ParticleRates r;
+        // Fixed particles (walls) keep their place and their energy: only their
+        // density evolves (DualSPHysics's dynamic boundary), so the force terms,
+        // whose results would be discarded, are not evaluated for them.
+        if (moves(ps_.kind[i]))
+          for (const auto& term : terms_)
+            if (term->pairwise()) term->accumulate(i, b, ctx, r);
+        if (rate_density) {
+          r.drhodt = continuity->rate(i, b, ctx);
+        } else if (need_rate_for_h_) {
+          // dh/dt needs drho/dt even when density comes from summation: the
+          // continuity estimate.
+          r.drhodt = continuity_sum(ps_, b);
+        }
+        for (int k = 0; k < 3; ++k) rates_.a[k][i] = r.a[k];
+        if (rates_.drift)
+          for (int k = 0; k < 3; ++k) rates_.xsph[k][i] = r.xsph[k];
+        else if (r.xsph[0] != 0.0 || r.xsph[1] != 0.0 || r.xsph[2] != 0.0)
+          throw std::logic_error("a term wrote an XSPH drift without saying so (Term::drifts())");
+        rates_.dedt[i] = r.dedt;
+        rates_.drhodt[i] = r.drhodt;
+      });
   double pairs = 0;
   std::size_t fewest = SIZE_MAX, most = 0;
   for (const auto& sc : scratch) {
@@ -502,7 +512,7 @@ void Simulation::evaluate(double t, double dt) {
     if (!moves(ps_.kind[i]))
       for (int k = 0; k < 3; ++k) {
         rates_.a[k][i] = 0.0;
-        rates_.xsph[k][i] = 0.0;
+        if (rates_.drift) rates_.xsph[k][i] = 0.0;
       }
   phases_.boundaries += seconds_since(t0);
 }
@@ -619,7 +629,7 @@ void Simulation::check_particle(std::size_t i) const {
 // The state a checkpoint holds, as it was when the step being taken began.
 struct Simulation::StepStart {
   ParticleSet ps;
-  std::array<std::vector<double>, 3> a;
+  std::vector<std::vector<double>> rates;  // kept_rates(), when held
   long step = 0;
   double time = 0, dt = 0, next_dt = 0;
   bool first_step = true, have_next_dt = false;
@@ -634,16 +644,8 @@ void Simulation::maybe_reorder() {
   const std::vector<Index> perm = nnps_->locality_order(ps_);
   if (perm.size() != ps_.n_real) return;
   ps_.permute(perm);
-  // The last accelerations travel with their particles: the step's copy and a checkpoint
-  // hold them (the force condition of a restart's first dt).
-  if (rates_.a[0].size() == perm.size()) {
-    std::vector<double> t(perm.size());
-    for (auto& a : rates_.a) {
-#pragma omp parallel for schedule(static) if (perm.size() > 4096)
-      for (std::size_t k = 0; k < perm.size(); ++k) t[k] = a[perm[k]];
-      a.swap(t);
-    }
-  }
+  // The last rates travel with their particles (kept_rates.hpp).
+  permute_rates(kept_rates(rates_, keep_rates_), perm);
   force_rebuild_ = true;
 }
 
@@ -651,12 +653,13 @@ void Simulation::save_step_start() {
   if (!step_start_) step_start_ = std::make_unique<StepStart>();
   StepStart& s = *step_start_;
   copy_step_state(s.ps, ps_);  // in the copy's storage, in parallel
-  // The accelerations only feed the next dt's force condition: not needed once it is chosen
-  // (a restart of the first step evaluates them afresh).
-  if (!have_next_dt_ && !first_step_)
-    s.a = rates_.a;
+  // The accelerations feed the next dt's force condition, not needed once it is chosen; an
+  // integrator that reads_last_rates() needs them all (a restart of the first step evaluates
+  // them afresh).
+  if (!first_step_ && (keep_rates_ || !have_next_dt_))
+    copy_rates(kept_rates(rates_, keep_rates_), s.rates);
   else
-    for (auto& q : s.a) std::vector<double>().swap(q);
+    std::vector<std::vector<double>>().swap(s.rates);
   s.step = step_;
   s.time = time_;
   s.dt = dt_;
@@ -683,7 +686,14 @@ void Simulation::fail_step(const RunError& e, long failing_step) {
   if (domain_->distributed() && !parallel::failure_agreed()) throw RunError(o.str());
   // Back to the state before the failing step, for a checkpoint that reproduces the failure.
   restore_step_state(ps_, s.ps);
-  rates_.a = std::move(s.a);
+  {
+    const auto kept = kept_rates(rates_, keep_rates_);
+    for (std::size_t k = 0; k < kept.size(); ++k)
+      if (k < s.rates.size())
+        kept[k]->swap(s.rates[k]);
+      else
+        kept[k]->clear();  // not held: the post-mortem leaves them out
+  }
   step_ = s.step;
   time_ = s.time;
   dt_ = s.dt;
@@ -764,7 +774,10 @@ void Simulation::take_step() {
   if (domain_->distributed()) {
     t0 = Clock::now();
     cost_.resize(ps_.n_real, 1.0);  // particles made since the pass: one unit each
-    domain_->migrate(ps_, {&rates_.a[0], &rates_.a[1], &rates_.a[2], &cost_}, step_, cost_);
+    parallel::Companions companions;
+    for (auto* r : kept_rates(rates_, keep_rates_)) companions.push_back(r);
+    companions.push_back(&cost_);
+    domain_->migrate(ps_, companions, step_, cost_);
     force_rebuild_ = true;
     phases_.exchange += seconds_since(t0);
   }
@@ -825,17 +838,16 @@ void Simulation::write_checkpoint(const fs::path& file) const {
   if (have_next_dt_) st.scalars["next_dt"] = next_dt_;
   integrator_->save_state(st.scalars);
   st.scalars["sources.energy"] = source_energy_;
-  // The last accelerations (the force condition of a restart's first dt) when they are
-  // held: a failing step's copy leaves them out when the next dt is already chosen.
+  // The last rates (kept_rates.hpp) when they are held: a failing step's copy leaves the
+  // accelerations out when the next dt is already chosen and the integrator needs no rates.
   const bool with_rates = rates_.a[0].size() == ps_.n_real;
-  auto& a = const_cast<std::array<std::vector<double>, 3>&>(rates_.a);  // read only
   std::vector<std::vector<double>*> rate_rows;
-  if (with_rates) rate_rows = {&a[0], &a[1], &a[2]};
+  if (with_rates) rate_rows = kept_rates(const_cast<Rates&>(rates_), keep_rates_);  // read only
   if (collective_hdf5_) {
     // Every rank writes its block of the particles in id order: the file of the gather below.
     parallel::IdBlock b = parallel::id_block(ps_, rate_rows);
     for (std::size_t k = 0; k < rate_rows.size(); ++k)
-      st.extra["rates.a" + std::to_string(k)] = std::move(b.companions[k]);
+      st.extra[kept_rate_name(k)] = std::move(b.companions[k]);
     const CheckpointBlock rows{b.first, b.total};
     armando::write_checkpoint(file, b.ps, st, &rows);
     return;
@@ -845,13 +857,11 @@ void Simulation::write_checkpoint(const fs::path& file) const {
     std::vector<std::vector<double>> rates;
     const ParticleSet all = domain_->gather(ps_, rate_rows, &rates);
     if (parallel::rank() != 0) return;
-    for (std::size_t k = 0; k < rate_rows.size(); ++k)
-      st.extra["rates.a" + std::to_string(k)] = rates[k];
+    for (std::size_t k = 0; k < rate_rows.size(); ++k) st.extra[kept_rate_name(k)] = rates[k];
     armando::write_checkpoint(file, all, st);
     return;
   }
-  if (with_rates)
-    for (int k = 0; k < 3; ++k) st.extra["rates.a" + std::to_string(k)] = rates_.a[k];
+  for (std::size_t k = 0; k < rate_rows.size(); ++k) st.extra[kept_rate_name(k)] = *rate_rows[k];
   if (ps_.size() == ps_.n_real) {
     armando::write_checkpoint(file, ps_, st);  // no ghosts: no copy (~170 B a particle)
     return;

@@ -10,7 +10,10 @@ namespace armando {
 void Rates::resize(std::size_t n) {
   for (int k = 0; k < 3; ++k) {
     a[k].resize(n);
-    xsph[k].resize(n);
+    if (drift)
+      xsph[k].resize(n);
+    else
+      std::vector<double>().swap(xsph[k]);
   }
   dedt.resize(n);
   drhodt.resize(n);

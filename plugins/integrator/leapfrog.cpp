@@ -12,6 +12,7 @@
 // XSPH moves particles with v + xsph without changing v.
 #include <array>
 #include <cstddef>
+#include <stdexcept>
 
 #include "armando/error.hpp"
 #include "armando/integrator.hpp"
@@ -28,6 +29,8 @@ class LeapFrog final : public Integrator {
   void register_fields(ParticleSet& ps) override {
     integrators::register_rate_fields(ps, "leapfrog.");
   }
+  // f(n-1) of the predictor: the driver's rates, kept with the particles between steps.
+  bool reads_last_rates() const override { return true; }
 
   void save_state(std::map<std::string, double>& scalars) const override {
     scalars[dt_prev_key] = dt_prev_;
@@ -67,9 +70,13 @@ class LeapFrog final : public Integrator {
     }
     const double predict = 0.5 * dt_prev_;
     if (!first) {
-      const auto& a = ps.field("leapfrog.a").data;
-      const auto& de = ps.field("leapfrog.dedt").data;
-      const auto& dr = ps.field("leapfrog.drhodt").data;
+      // f(n-1): the last evaluation's rates, which the driver keeps (reads_last_rates()).
+      const Rates& last = d.rates();
+      if (last.a[0].size() < n || last.dedt.size() < n || last.drhodt.size() < n)
+        throw std::logic_error("leapfrog: the driver holds no rates of the last step");
+      const double* a[3] = {last.a[0].data(), last.a[1].data(), last.a[2].data()};
+      const double* de = last.dedt.data();
+      const double* dr = last.drhodt.data();
 #pragma omp parallel for schedule(static)
       for (std::size_t i = 0; i < n; ++i) {
         if (own) e_half_[i] = ps.e[i];
@@ -80,7 +87,7 @@ class LeapFrog final : public Integrator {
         }
         for (int k = 0; k < 3; ++k) {
           if (own) v_half_[static_cast<std::size_t>(k)][i] = ps.v[k][i];
-          if (moves(ps.kind[i])) ps.v[k][i] += predict * a[3 * i + static_cast<std::size_t>(k)];
+          if (moves(ps.kind[i])) ps.v[k][i] += predict * a[k][i];
         }
       }
       // Evolved fields (the deviatoric stress) live at half steps like e.
@@ -93,6 +100,7 @@ class LeapFrog final : public Integrator {
     }
     d.evaluate(t, dt);
     const Rates& r = d.rates();
+    const bool drift = !r.xsph[0].empty();  // else no term drifts
     const double f = 0.5 * (dt_prev_ + dt);
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
@@ -106,7 +114,7 @@ class LeapFrog final : public Integrator {
       for (int k = 0; k < 3; ++k) {
         const double v_i = first ? ps.v[k][i] : v0[k][i];
         ps.v[k][i] = v_i + f * r.a[k][i];
-        ps.x[k][i] += dt * (ps.v[k][i] + r.xsph[k][i]);
+        ps.x[k][i] += dt * (ps.v[k][i] + (drift ? r.xsph[k][i] : 0.0));
       }
     }
     if (first) fields_half_.clear();

@@ -28,6 +28,7 @@ class PredictorCorrector final : public Integrator {
     d.evaluate(t, dt);
     {
       const Rates& r = d.rates();
+      const bool drift = !r.xsph[0].empty();  // else no term drifts
 #pragma omp parallel for schedule(static)
       for (std::size_t i = 0; i < n; ++i) {
         e0_[i] = ps.e[i];
@@ -39,7 +40,7 @@ class PredictorCorrector final : public Integrator {
           x0_[q] = ps.x[k][i];
           v0_[q] = ps.v[k][i];
           if (!moves(ps.kind[i])) continue;
-          ps.x[k][i] += 0.5 * dt * (ps.v[k][i] + r.xsph[k][i]);
+          ps.x[k][i] += 0.5 * dt * (ps.v[k][i] + (drift ? r.xsph[k][i] : 0.0));
           ps.v[k][i] += 0.5 * dt * r.a[k][i];
         }
       }
@@ -50,6 +51,7 @@ class PredictorCorrector final : public Integrator {
     d.update_smoothing(0.5 * dt);
     d.evaluate(t + 0.5 * dt, dt);
     const Rates& r = d.rates();
+    const bool drift = !r.xsph[0].empty();
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
       ps.e[i] = e0_[i] + dt * r.dedt[i];
@@ -58,7 +60,7 @@ class PredictorCorrector final : public Integrator {
       for (int k = 0; k < 3; ++k) {
         const std::size_t q = 3 * i + static_cast<std::size_t>(k);
         const double v_mid = v0_[q] + 0.5 * dt * r.a[k][i];
-        ps.x[k][i] = x0_[q] + dt * (v_mid + r.xsph[k][i]);
+        ps.x[k][i] = x0_[q] + dt * (v_mid + (drift ? r.xsph[k][i] : 0.0));
         ps.v[k][i] = v0_[q] + dt * r.a[k][i];
       }
     }

@@ -26,18 +26,10 @@ inline std::string saved_rate_name(const std::string& prefix, const std::string&
   return prefix + "rate." + name;
 }
 
-// Saved rates of the real particles (a, de/dt, drho/dt), interleaved a as 3 components.
+// Saved rates of the evolved fields (the real particles'); a, de/dt and drho/dt are the
+// driver's (Integrator::reads_last_rates()).
 inline void save_rates(ParticleSet& ps, const Rates& r, const std::string& prefix) {
-  auto& a = ps.field(prefix + "a").data;
-  auto& de = ps.field(prefix + "dedt").data;
-  auto& dr = ps.field(prefix + "drhodt").data;
   const std::size_t n = ps.n_real;
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    for (int k = 0; k < 3; ++k) a[3 * i + static_cast<std::size_t>(k)] = r.a[k][i];
-    de[i] = r.dedt[i];
-    dr[i] = r.drhodt[i];
-  }
   for (const auto& name : evolved_fields(ps)) {
     auto& saved = ps.field(saved_rate_name(prefix, name)).data;
     const auto& rate = r.fields.at(name);
@@ -49,9 +41,6 @@ inline void save_rates(ParticleSet& ps, const Rates& r, const std::string& prefi
 }
 
 inline void register_rate_fields(ParticleSet& ps, const std::string& prefix) {
-  ps.add_field(prefix + "a", 3, "m/s^2", true, false);
-  ps.add_field(prefix + "dedt", 1, "W/kg", true, false);
-  ps.add_field(prefix + "drhodt", 1, "kg/(m^3 s)", true, false);
   for (const auto& name : evolved_fields(ps)) {
     const ExtraField& f = ps.field(name);
     ps.add_field(saved_rate_name(prefix, name), f.components, f.unit + "/s", true, false);

@@ -88,7 +88,11 @@ class LinkedList final : public NeighbourSearch {
     // cells are then the serial run's.
     const bool framed = ps.frame.set;
     const double hmax = framed ? ps.frame.h_max : nnps::max_h(ps, n);
-    guard_.record(ps, kappa, skin_fraction_ * hmax, framed ? nnps::max_h(ps, n) : hmax);
+    // The positions only where a build may serve a later step (refresh > 1) or a skin
+    // covers motion (stored lists are built from them): refresh 1 with no skin rebuilds
+    // every step, and a second evaluation within a step then rebuilds too.
+    guard_.record(ps, kappa, skin_fraction_ * hmax, framed ? nnps::max_h(ps, n) : hmax,
+                  refresh_ > 1 || skin_fraction_ > 0.0);
     build_h_max_ = hmax;
     const double support = kappa * hmax + guard_.skin();
     nnps::Box box = nnps::bounding_box(ps, n, ps.dim);

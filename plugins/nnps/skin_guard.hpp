@@ -12,6 +12,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "armando/particles.hpp"
@@ -21,19 +22,28 @@ namespace armando::nnps {
 class SkinGuard {
  public:
   // Record positions of all particles (ghosts included) and their largest h, h_max; skin in m.
-  void record(const ParticleSet& ps, double kappa, double skin, double h_max);
+  // Without `positions` (a structure rebuilt every step: refresh 1, no skin, so the guard is
+  // asked only by a second evaluation within a step) a 64-bit fingerprint of the positions'
+  // bits stands for them (24 B a particle less): holds() is then true only for positions
+  // bit for bit as recorded (d = 0; a changed set passes with probability 2^-64) and h_max
+  // not grown past the skin, and false for any motion, where the positions would also have
+  // allowed motion covered by a shrinking h.
+  void record(const ParticleSet& ps, double kappa, double skin, double h_max,
+              bool positions = true);
   // True while the structure recorded last is still complete for ps (same particle count).
   bool holds(const ParticleSet& ps) const;
 
   double h_max() const { return h_max_; }
   double skin() const { return skin_; }
   double kappa() const { return kappa_; }
-  std::size_t count() const { return x0_[0].size(); }
+  std::size_t count() const { return count_; }
   // Coordinate d of every particle as recorded (index order).
   const double* recorded(int d) const { return x0_[static_cast<std::size_t>(d)].data(); }
 
  private:
   std::array<std::vector<double>, 3> x0_;
+  std::size_t count_ = 0;
+  std::uint64_t fingerprint_ = 0;  // without positions
   double h_max_ = 0.0;
   double skin_ = 0.0;
   double kappa_ = 2.0;

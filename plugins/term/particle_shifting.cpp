@@ -41,6 +41,8 @@ class ParticleShiftingTerm final : public Term {
         surface_(p.real("surface")),
         dim_(ctx.dim) {}
 
+  bool drifts() const override { return true; }
+
   void accumulate(std::size_t i, const NeighbourBlock& b, const StepContext& ctx,
                   ParticleRates& r) const override {
     const ParticleSet& ps = ctx.ps;

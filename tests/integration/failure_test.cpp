@@ -108,14 +108,11 @@ TEST(Failure, PostMortemEqualsTheCheckpointOfTheStepBefore) {
   EXPECT_EQ(a.time, b.time);
   EXPECT_EQ(a.dt, b.dt);
   EXPECT_EQ(a.scalars, b.scalars);
-  // The accelerations are left out once the next dt is chosen (they only feed its force
-  // condition); every other array is there.
-  for (const auto& [name, values] : b.extra) {
-    if (name.rfind("rates.a", 0) != 0) {
-      EXPECT_TRUE(a.extra.count(name)) << name;
-    }
-  }
-  EXPECT_EQ(a.extra.count("rates.a0"), 0u);
+  // Every array is there: the leap-frog's predictor reads the last rates (a, de/dt, drho/dt),
+  // so the step's copy keeps them (and reordering permutes them) even with the next dt chosen.
+  for (const auto& [name, values] : b.extra) EXPECT_TRUE(a.extra.count(name)) << name;
+  for (const char* r : {"rates.a0", "rates.a1", "rates.a2", "rates.dedt", "rates.drhodt"})
+    EXPECT_EQ(a.extra.count(r), 1u) << r;
   ASSERT_EQ(p.n_real, q.n_real);
   // Row by row, matched by id (the files keep the order each was written in).
   std::map<std::uint64_t, std::size_t> row;

@@ -191,25 +191,51 @@ TEST(InputGuard, RestartChecksTheCaseAndEveryValue) {
     EXPECT_EQ(r.exit_code, 2) << b.what << "\n" << r.err;
     EXPECT_NE(r.err.find(b.what), std::string::npos) << r.err;
   }
-  // Missing integrator state: the accelerations are needed when the next dt is not in the
-  // checkpoint (its force condition reads them), and only then.
-  {
+  // Missing integrator state: the leap-frog's predictor reads the last rates (a, de/dt,
+  // drho/dt) at every step but the first, with or without the next dt in the checkpoint.
+  for (const char* gone : {"rates.a0", "rates.dedt", "rates.drhodt"}) {
     armando::CheckpointState s = st;
+    ASSERT_TRUE(s.scalars.count("next_dt"));
+    ASSERT_TRUE(s.extra.count(gone)) << gone;
+    s.extra.erase(gone);
+    const fs::path file = d / (std::string("no_") + gone + ".h5");
+    armando::write_checkpoint(file, good, s);
+    r = run_command(armando_exe() + " run " + c.string() + " --quiet --output " +
+                    (d / (std::string("y_") + gone)).string() + " --restart " + file.string());
+    EXPECT_EQ(r.exit_code, 2) << gone << "\n" << r.err;
+    EXPECT_NE(r.err.find(std::string("lacks '/checkpoint/extra/") + gone + "'"), std::string::npos)
+        << r.err;
+  }
+  // An integrator that reads no rates (predictor-corrector): the accelerations are needed
+  // when the next dt is not in the checkpoint (its force condition reads them), and only then.
+  std::string pc_text = tube();
+  pc_text.replace(pc_text.find("dimension: 1"), 12,
+                  "dimension: 1\nintegrator: predictor_corrector");
+  const fs::path pc = write_text(d / "tube_pc.yaml", pc_text);
+  r = run_command(armando_exe() + " run " + pc.string() + " --quiet --output " +
+                  (d / "pc").string() + " --steps 2");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  armando::CheckpointState pst;
+  const armando::ParticleSet pgood =
+      armando::read_checkpoint(d / "pc" / "checkpoint_000002.h5", pst);
+  EXPECT_EQ(pst.extra.count("rates.dedt"), 0u) << "the predictor-corrector keeps no de/dt";
+  {
+    armando::CheckpointState s = pst;
     ASSERT_TRUE(s.scalars.count("next_dt"));
     s.extra.erase("rates.a0");
     s.scalars.erase("next_dt");
-    armando::write_checkpoint(d / "norates.h5", good, s);
-    r = run_command(armando_exe() + " run " + c.string() + " --quiet --output " +
-                    (d / "y").string() + " --restart " + (d / "norates.h5").string());
+    armando::write_checkpoint(d / "pc_norates.h5", pgood, s);
+    r = run_command(armando_exe() + " run " + pc.string() + " --quiet --output " +
+                    (d / "pcy").string() + " --restart " + (d / "pc_norates.h5").string());
     EXPECT_EQ(r.exit_code, 2) << r.err;
     EXPECT_NE(r.err.find("lacks '/checkpoint/extra/rates.a0'"), std::string::npos) << r.err;
   }
   {
-    armando::CheckpointState s = st;
+    armando::CheckpointState s = pst;
     for (const char* a : {"rates.a0", "rates.a1", "rates.a2"}) s.extra.erase(a);
-    armando::write_checkpoint(d / "nodt_rates.h5", good, s);
-    r = run_command(armando_exe() + " run " + c.string() + " --quiet --output " +
-                    (d / "z").string() + " --restart " + (d / "nodt_rates.h5").string());
+    armando::write_checkpoint(d / "pc_nodt_rates.h5", pgood, s);
+    r = run_command(armando_exe() + " run " + pc.string() + " --quiet --output " +
+                    (d / "pcz").string() + " --restart " + (d / "pc_nodt_rates.h5").string());
     EXPECT_EQ(r.exit_code, 0) << "the next dt is in the checkpoint\n" << r.err;
   }
 }

@@ -128,6 +128,13 @@ Compared compare(const armando::Case& gather, const armando::Case& once, long st
   const std::size_t n = g.sim->particles().n_real;
   Compared out;
   for (std::size_t f = 0; f < fg.size(); ++f) {
+    // No term drifts: neither pass keeps xsph arrays (Rates::drift).
+    EXPECT_EQ(fg[f]->empty(), fo[f]->empty()) << kFieldNames[f];
+    if (fg[f]->empty() && fo[f]->empty() && f >= kXsphX && f <= kXsphZ) {
+      out.scale.push_back(0.0);
+      out.worst.push_back(0.0);
+      continue;
+    }
     EXPECT_GE(fg[f]->size(), n);
     EXPECT_GE(fo[f]->size(), n);
     double scale = 0, diff = 0;
@@ -277,6 +284,7 @@ TEST_F(PairsOnce, PairTermsConserveMomentumAndEnergy) {
         p[d] += ps.m[i] * rt.a[d][i];
         p_abs += ps.m[i] * std::abs(rt.a[d][i]);
         va += ps.v[d][i] * rt.a[d][i];
+        if (rt.xsph[d].empty()) continue;  // no term drifts (Rates::drift)
         x[d] += ps.m[i] * rt.xsph[d][i];
         x_abs += ps.m[i] * std::abs(rt.xsph[d][i]);
       }

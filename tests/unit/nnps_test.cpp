@@ -361,6 +361,21 @@ TEST(LinkedList, RefreshOneDefaultsToNoSkinAndRebuildsEachStep) {
   ParticleSet moved = ps;
   moved.x[1][0] += 1e-9;  // no skin: any motion in the same step needs a rebuild
   EXPECT_TRUE(grid->needs_rebuild(moved, 4));
+  // The guard keeps a fingerprint of the positions, not the positions (refresh 1, no skin):
+  // two particles swapped, or one coordinate one ulp off, count as moved; a smaller h with
+  // nothing moved keeps the grid (its reach covers it), a larger h does not.
+  ParticleSet swapped = ps;
+  for (int d = 0; d < 3; ++d) std::swap(swapped.x[d][3], swapped.x[d][4]);
+  EXPECT_TRUE(grid->needs_rebuild(swapped, 4));
+  ParticleSet ulp = ps;
+  ulp.x[2][999] = std::nextafter(ulp.x[2][999], 1e300);
+  EXPECT_TRUE(grid->needs_rebuild(ulp, 4));
+  ParticleSet shrunk = ps, grown = ps;
+  for (double& h : shrunk.h) h *= 0.9;
+  for (double& h : grown.h) h *= 1.001;
+  EXPECT_FALSE(grid->needs_rebuild(shrunk, 4));
+  expect_same(direct_pairs(shrunk), search(*grid, shrunk));
+  EXPECT_TRUE(grid->needs_rebuild(grown, 4));
 }
 
 TEST(LinkedList, LocalityOrderIsAPermutationAndKeepsSearchExact) {

@@ -14,6 +14,9 @@ class Driver {
  public:
   virtual ~Driver() = default;
   virtual ParticleSet& particles() = 0;
+  // The rates of the last evaluation. For an integrator that reads_last_rates(), they are
+  // kept with the particles between steps (a, de/dt and drho/dt of the real particles, in
+  // their current order: reordered, migrated, checkpointed and restored with them).
   virtual Rates& rates() = 0;
   // Rates for the current state at time t: ghosts, neighbours, density (summation sets
   // rho), EOS, terms, boundaries, sources.
@@ -44,6 +47,11 @@ class Integrator {
   // Extra particle fields that hold the integrator's own state between steps (they are
   // checkpointed, which is what makes a restart continue bit for bit).
   virtual void register_fields(ParticleSet& ps) { (void)ps; }
+  // True for an integrator that reads, at the start of a step (not the first of a run), the
+  // last evaluation's a, de/dt and drho/dt from Driver::rates() (the leap-frog's predictor):
+  // the driver then keeps them with the particles instead of the integrator keeping a copy
+  // (40 B a particle), and a checkpoint holds them (rates.a0-2, rates.dedt, rates.drhodt).
+  virtual bool reads_last_rates() const { return false; }
   // Scalars the integrator keeps between steps (the previous step size, ...): written into
   // checkpoints under these names and handed back on restart, so that a restart continues
   // bit for bit. Names should carry the model's prefix ("leapfrog.").

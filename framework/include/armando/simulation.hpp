@@ -181,6 +181,7 @@ class Simulation final : public Driver {
   bool need_rate_for_h_ = false;
   bool density_by_term_ = false;  // a term sets every particle's density (Term::sets_density)
   bool gather_pass_ = true;       // some term, the density or h needs the per-pair gather
+  bool keep_rates_ = false;       // the integrator reads_last_rates(): kept_rates.hpp
   long reorder_every_ = 0;
   std::unique_ptr<PairOncePass> pair_once_;  // nnps `pairs: once` (pair_once.hpp), else null
   bool force_rebuild_ = true;

@@ -18,10 +18,14 @@ class Strength;
 
 // Time derivatives of the real particles, struct-of-arrays, sized n_real.
 struct Rates {
-  std::array<std::vector<double>, 3> a;     // dv/dt [m/s^2]
-  std::vector<double> dedt;                 // de/dt [W/kg]
-  std::vector<double> drhodt;               // drho/dt [kg/m^3/s] (continuity density)
-  std::array<std::vector<double>, 3> xsph;  // XSPH velocity correction [m/s]
+  std::array<std::vector<double>, 3> a;  // dv/dt [m/s^2]
+  std::vector<double> dedt;              // de/dt [W/kg]
+  std::vector<double> drhodt;            // drho/dt [kg/m^3/s] (continuity density)
+  // XSPH velocity correction [m/s], the drift the integrator adds to v when it moves x;
+  // sized n_real only with `drift` (a term that drifts, Term::drifts()), else empty: read it
+  // as 0 then.
+  std::array<std::vector<double>, 3> xsph;
+  bool drift = true;
   // d/dt of every evolved extra field (ExtraField::evolved; the deviatoric stress), by field
   // name, n_real * components values, zeroed by the simulation before the terms run.
   std::map<std::string, std::vector<double>> fields;

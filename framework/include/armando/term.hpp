@@ -98,6 +98,10 @@ class Term {
   }
   virtual double* pair_peaks() { return nullptr; }
 
+  // True for a term that gives particles a drift velocity (ParticleRates::xsph, Rates::xsph,
+  // or a pair_drift() part): a case without one keeps no xsph arrays (~24 B a particle).
+  virtual bool drifts() const { return (pair_parts() & kPairDrift) != 0; }
+
   // Run after the pair loop, over all real particles: array terms (gravity, heating), and
   // pair terms with a per-particle rate of their own to give (the stress rate).
   virtual void apply(const StepContext& ctx, Rates& rates) const { (void)ctx, (void)rates; }
