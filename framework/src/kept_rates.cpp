@@ -20,26 +20,40 @@ const std::string& kept_rate_name(std::size_t k) {
 void copy_rates(const std::vector<std::vector<double>*>& in,
                 std::vector<std::vector<double>>& out) {
   out.resize(in.size());
+  std::size_t total = 0;
+  for (std::size_t k = 0; k < in.size(); ++k) {
+    out[k].resize(in[k]->size());
+    total += in[k]->size();
+  }
+  // One parallel region for all the arrays (no barrier between them: they are disjoint).
+#pragma omp parallel if (total > 65536)
   for (std::size_t k = 0; k < in.size(); ++k) {
     const std::size_t n = in[k]->size();
-    out[k].resize(n);
     const double* src = in[k]->data();
     double* dst = out[k].data();
-#pragma omp parallel for schedule(static) if (n > 65536)
+#pragma omp for schedule(static) nowait
     for (std::size_t i = 0; i < n; ++i) dst[i] = src[i];
   }
 }
 
 void permute_rates(const std::vector<std::vector<double>*>& arrays,
                    const std::vector<Index>& perm) {
-  std::vector<double> t(perm.size());
-  for (auto* a : arrays) {
-    if (a->size() != perm.size()) continue;
-    const double* src = a->data();
-#pragma omp parallel for schedule(static) if (perm.size() > 4096)
-    for (std::size_t k = 0; k < perm.size(); ++k) t[k] = src[perm[k]];
-    a->swap(t);
+  std::vector<std::vector<double>> t(arrays.size());
+  for (std::size_t k = 0; k < arrays.size(); ++k)
+    if (arrays[k]->size() == perm.size()) t[k].resize(perm.size());
+  const Index* p = perm.data();
+  const std::size_t n = perm.size();
+  // One parallel region for all the arrays (each permuted into its own new storage).
+#pragma omp parallel if (n > 4096)
+  for (std::size_t k = 0; k < arrays.size(); ++k) {
+    if (t[k].empty()) continue;
+    const double* src = arrays[k]->data();
+    double* dst = t[k].data();
+#pragma omp for schedule(static) nowait
+    for (std::size_t q = 0; q < n; ++q) dst[q] = src[p[q]];
   }
+  for (std::size_t k = 0; k < arrays.size(); ++k)
+    if (!t[k].empty()) arrays[k]->swap(t[k]);
 }
 
 }  // namespace armando

@@ -188,10 +188,13 @@ double* PairOncePass::sums(std::size_t n_all) {
   return acc_.data() + skip;
 }
 
-// zero(i) for every particle, then add(i, block, local) for every particle's half block in
-// the schedule's order: the colours in turn, the items of a colour in parallel.
-template <class Zero, class Add>
-void PairOncePass::traverse(NeighbourSearch& nnps, const StepContext& ctx, Zero&& zero, Add&& add) {
+// In one parallel region: zero(lo, hi) over each thread's share of the particles (a static
+// split, no barrier inside it), then add(i, block, local) for every particle's half block in
+// the schedule's order (the colours in turn, the items of a colour in parallel), then
+// finish() on every thread (a worksharing loop of its own, or nothing).
+template <class Zero, class Add, class Finish>
+void PairOncePass::traverse(NeighbourSearch& nnps, const StepContext& ctx, Zero&& zero, Add&& add,
+                            Finish&& finish) {
   const ParticleSet& ps = ctx.ps;
   const PairSchedule* sched = nnps.pair_schedule(ps);
   if (sched == nullptr)
@@ -202,9 +205,11 @@ void PairOncePass::traverse(NeighbourSearch& nnps, const StepContext& ctx, Zero&
   ParallelErrors errors;
 #pragma omp parallel
   {
-    Local& mine = local_[static_cast<std::size_t>(omp_get_thread_num())];
-#pragma omp for schedule(static)
-    for (std::size_t i = 0; i < n_all; ++i) zero(i);
+    const auto t = static_cast<std::size_t>(omp_get_thread_num());
+    const auto nt = static_cast<std::size_t>(omp_get_num_threads());
+    Local& mine = local_[t];
+    zero(n_all * t / nt, n_all * (t + 1) / nt);
+#pragma omp barrier
     for (std::size_t c = 0; c < ncolours; ++c) {
 #pragma omp for schedule(dynamic, 1)
       for (std::size_t item = sched->colours[c]; item < sched->colours[c + 1]; ++item)
@@ -216,6 +221,7 @@ void PairOncePass::traverse(NeighbourSearch& nnps, const StepContext& ctx, Zero&
           });
         }
     }
+    finish();
   }
   rethrow_naming_particle(errors);
 }
@@ -223,7 +229,7 @@ void PairOncePass::traverse(NeighbourSearch& nnps, const StepContext& ctx, Zero&
 PairOnceStats PairOncePass::run(NeighbourSearch& nnps, const StepContext& ctx,
                                 const std::vector<std::shared_ptr<Term>>& all_terms,
                                 const DensityScheme& density, bool with_density, Rates& rates,
-                                double* cost) {
+                                double* cost, const std::vector<Term*>& begun) {
   const ParticleSet& ps = ctx.ps;
   const std::size_t n_all = ps.size(), n_real = ps.n_real;
   Parts parts;
@@ -252,13 +258,16 @@ PairOnceStats PairOncePass::run(NeighbourSearch& nnps, const StepContext& ctx,
   }
   double* const acc = parts.at;
   const double *m = ps.m.data(), *rho = ps.rho.data();
-  const auto zero = [&](std::size_t i) {
-    for (std::size_t f = 0; f < kStride; ++f) acc[kStride * i + f] = 0.0;
-    for (std::size_t t = 0; t < parts.force.size(); ++t)
-      if (parts.peak_of[t] != nullptr) peaks_[t][i] = 0.0;
-    if (parts.volume != nullptr) volume_[i] = m[i] / rho[i];
-    if (parts.drift_at != nullptr)
-      for (std::size_t f = 0; f < kDriftStride; ++f) parts.drift_at[kDriftStride * i + f] = 0.0;
+  const auto zero = [&](std::size_t lo, std::size_t hi) {
+    for (Term* t : begun) t->begin_range(ctx, lo, hi);
+    for (std::size_t i = lo; i < hi; ++i) {
+      for (std::size_t f = 0; f < kStride; ++f) acc[kStride * i + f] = 0.0;
+      for (std::size_t t = 0; t < parts.force.size(); ++t)
+        if (parts.peak_of[t] != nullptr) peaks_[t][i] = 0.0;
+      if (parts.volume != nullptr) volume_[i] = m[i] / rho[i];
+      if (parts.drift_at != nullptr)
+        for (std::size_t f = 0; f < kDriftStride; ++f) parts.drift_at[kDriftStride * i + f] = 0.0;
+    }
   };
   const auto add = [&](std::size_t i, const NeighbourBlock& block, Local& mine) {
     mine.peak.resize(parts.force.size());
@@ -267,9 +276,9 @@ PairOnceStats PairOncePass::run(NeighbourSearch& nnps, const StepContext& ctx,
     else
       add_block<false>(i, block, ctx, parts, mine, peaks_);
   };
-  traverse(nnps, ctx, zero, add);
 
-  // The real particles' rates; fixed particles keep only the density rate.
+  // Then, in the same region, the real particles' rates; fixed particles keep only the
+  // density rate.
   double pairs = 0;
   std::size_t fewest = SIZE_MAX, most = 0;
   const Kind* kind = ps.kind.data();
@@ -277,26 +286,28 @@ PairOnceStats PairOncePass::run(NeighbourSearch& nnps, const StepContext& ctx,
   if (drift != nullptr && !rates.drift)
     throw std::logic_error("nnps.pairs: once: a drift part without Rates::xsph (Term::drifts())");
   const bool with_xsph = rates.drift;
-#pragma omp parallel for schedule(static) reduction(+ : pairs) reduction(min : fewest) \
-    reduction(max : most)
-  for (std::size_t i = 0; i < n_real; ++i) {
-    const bool keep = moves(kind[i]);
-    for (std::size_t d = 0; d < 3; ++d) {
-      rates.a[d][i] = keep ? acc[kStride * i + d] : 0.0;
-      if (with_xsph)
-        rates.xsph[d][i] = keep && drift != nullptr ? drift[kDriftStride * i + d] : 0.0;
+  const auto finish = [&] {
+#pragma omp for schedule(static) reduction(+ : pairs) reduction(min : fewest) reduction(max : most)
+    for (std::size_t i = 0; i < n_real; ++i) {
+      const bool keep = moves(kind[i]);
+      for (std::size_t d = 0; d < 3; ++d) {
+        rates.a[d][i] = keep ? acc[kStride * i + d] : 0.0;
+        if (with_xsph)
+          rates.xsph[d][i] = keep && drift != nullptr ? drift[kDriftStride * i + d] : 0.0;
+      }
+      const double* ti = acc + kStride * i;
+      rates.dedt[i] = keep ? ti[3] : 0.0;
+      rates.drhodt[i] = with_density ? ti[4] : 0.0;
+      for (std::size_t t = 0; t < parts.force.size(); ++t)
+        if (parts.peak_of[t] != nullptr) parts.peak_of[t][i] = keep ? peaks_[t][i] : 0.0;
+      const auto c = static_cast<std::size_t>(ti[5]);
+      if (cost != nullptr) cost[i] = 1.0 + ti[5];
+      pairs += ti[5];  // whole numbers: exact in any order
+      fewest = std::min(fewest, c);
+      most = std::max(most, c);
     }
-    const double* ti = acc + kStride * i;
-    rates.dedt[i] = keep ? ti[3] : 0.0;
-    rates.drhodt[i] = with_density ? ti[4] : 0.0;
-    for (std::size_t t = 0; t < parts.force.size(); ++t)
-      if (parts.peak_of[t] != nullptr) parts.peak_of[t][i] = keep ? peaks_[t][i] : 0.0;
-    const auto c = static_cast<std::size_t>(ti[5]);
-    if (cost != nullptr) cost[i] = 1.0 + ti[5];
-    pairs += ti[5];  // whole numbers: exact in any order
-    fewest = std::min(fewest, c);
-    most = std::max(most, c);
-  }
+  };
+  traverse(nnps, ctx, zero, add, finish);
   return {pairs, fewest, most};
 }
 
@@ -309,26 +320,31 @@ bool PairOncePass::summation(NeighbourSearch& nnps, const StepContext& ctx,
   double* const acc = sums(n_all);
   const double* u0 = w.u[0];
   const double* u1 = w.u[1];
-  const auto zero = [&](std::size_t i) {
-    acc[kStride * i] = 0.0;
-    acc[kStride * i + 1] = 0.0;
+  const auto zero = [&](std::size_t lo, std::size_t hi) {
+    for (std::size_t i = lo; i < hi; ++i) {
+      acc[kStride * i] = 0.0;
+      acc[kStride * i + 1] = 0.0;
+    }
   };
   // S sums (1 or 2): i's in lanes, then j's share.
   const auto with_sums = [&](auto count) {
     constexpr std::size_t S = decltype(count)::value;
     const double* u[2] = {u0, S > 1 ? u1 : u0};
-    traverse(nnps, ctx, zero, [&](std::size_t i, const NeighbourBlock& block, Local&) {
-      const BlockView b(block);
-      const auto s = pair_sums<S>(b.n, [&](std::size_t k, double(&t)[S]) {
-        for (std::size_t a = 0; a < S; ++a) t[a] = u[a][b.j[k]] * b.w[k];
-      });
-      for (std::size_t a = 0; a < S; ++a) acc[kStride * i + a] += s[a];
-      double* __restrict at = acc;
-      for (std::size_t a = 0; a < S; ++a) {
-        const double ui = u[a][i];
-        for (std::size_t k = 0; k < b.n; ++k) at[kStride * b.j[k] + a] += ui * b.w[k];
-      }
-    });
+    traverse(
+        nnps, ctx, zero,
+        [&](std::size_t i, const NeighbourBlock& block, Local&) {
+          const BlockView b(block);
+          const auto s = pair_sums<S>(b.n, [&](std::size_t k, double(&t)[S]) {
+            for (std::size_t a = 0; a < S; ++a) t[a] = u[a][b.j[k]] * b.w[k];
+          });
+          for (std::size_t a = 0; a < S; ++a) acc[kStride * i + a] += s[a];
+          double* __restrict at = acc;
+          for (std::size_t a = 0; a < S; ++a) {
+            const double ui = u[a][i];
+            for (std::size_t k = 0; k < b.n; ++k) at[kStride * b.j[k] + a] += ui * b.w[k];
+          }
+        },
+        [] {});
   };
   if (w.count == 2)
     with_sums(std::integral_constant<std::size_t, 2>{});

@@ -55,10 +55,13 @@ class PairOncePass {
   // Fills rates.a, dedt, xsph and drhodt (with_density; else 0) of the real particles, and
   // the terms' pair_peaks(). The density scheme's diffusion is added when it is a continuity
   // scheme with has_pair_diffusion(). `cost` (optional): each real particle's neighbour count
-  // plus one, the balance's weight.
+  // plus one, the balance's weight. `begun`: terms (splits_begin(), begin_size() done) whose
+  // begin_range() the pass runs in its parallel region, before any pair: the whole pass, the
+  // zeroing and the copy into `rates` included, is one parallel region.
   PairOnceStats run(NeighbourSearch& nnps, const StepContext& ctx,
                     const std::vector<std::shared_ptr<Term>>& terms, const DensityScheme& density,
-                    bool with_density, Rates& rates, double* cost = nullptr);
+                    bool with_density, Rates& rates, double* cost = nullptr,
+                    const std::vector<Term*>& begun = {});
   // The summation density of the real particles into rho[0, n_real); false (nothing done)
   // when the scheme has no pair form (summation_weights().count == 0).
   bool summation(NeighbourSearch& nnps, const StepContext& ctx, const DensityScheme& density,
@@ -66,8 +69,9 @@ class PairOncePass {
 
  private:
   struct Local;
-  template <class Zero, class Add>
-  void traverse(NeighbourSearch& nnps, const StepContext& ctx, Zero&& zero, Add&& add);
+  template <class Zero, class Add, class Finish>
+  void traverse(NeighbourSearch& nnps, const StepContext& ctx, Zero&& zero, Add&& add,
+                Finish&& finish);
   double* sums(std::size_t n_all);
 
   std::vector<double> acc_;    // per particle (ghosts included): a, de/dt, drho/dt, count

@@ -430,7 +430,16 @@ void Simulation::evaluate(double t, double dt) {
   phases_.sources += seconds_since(t0);
 
   t0 = Clock::now();
-  for (auto& term : terms_) term->begin(ctx);
+  // The once pass runs the terms' split begin() in its own parallel region (none of it
+  // between here and the pair pass reads their arrays when no prepass runs).
+  std::vector<Term*> begun;
+  for (auto& term : terms_)
+    if (pair_once_ && !uses_prepass_ && term->splits_begin()) {
+      term->begin_size(ctx);
+      begun.push_back(term.get());
+    } else {
+      term->begin(ctx);
+    }
   if (uses_prepass_) {
     // Halo particles get their owners' values instead: their own blocks here are cut off.
     for_each_block(*nnps_, ps_, table_, scratch, domain_->halo_begin(ps_),
@@ -455,7 +464,7 @@ void Simulation::evaluate(double t, double dt) {
   double* const cost = domain_->distributed() ? (cost_.resize(n_real), cost_.data()) : nullptr;
   if (pair_once_) {
     const PairOnceStats st = pair_once_->run(*nnps_, ctx, terms_, *density_,
-                                             rate_density || need_rate_for_h_, rates_, cost);
+                                             rate_density || need_rate_for_h_, rates_, cost, begun);
     scratch[0].pairs = st.pairs;
     scratch[0].fewest = st.fewest;
     scratch[0].most = st.most;

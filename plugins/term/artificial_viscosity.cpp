@@ -63,12 +63,21 @@ class ArtificialViscosity final : public Term {
         switch_eps_(p.real("switch_epsilon")) {}
 
   void begin(const StepContext& ctx) override {
+    begin_size(ctx);
     const std::size_t n = ctx.ps.size();
-    mu_max_.resize(n);
     double* mu = mu_max_.data();
 #pragma omp parallel for schedule(static) if (n > 4096)
     for (std::size_t i = 0; i < n; ++i) mu[i] = 0.0;
+  }
+  bool splits_begin() const override { return true; }
+  void begin_size(const StepContext& ctx) override {
+    const std::size_t n = ctx.ps.size();
+    mu_max_.resize(n);
     if (switched_) switch_.assign(n, 0.0);
+  }
+  void begin_range(const StepContext&, std::size_t lo, std::size_t hi) override {
+    double* mu = mu_max_.data();
+    for (std::size_t i = lo; i < hi; ++i) mu[i] = 0.0;
   }
 
   // The Balsara factor f_i of every particle (ghosts included: pairs read f_j).

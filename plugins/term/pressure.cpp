@@ -42,19 +42,21 @@ class PressureTerm final : public Term {
   // F_ij = P_i + P_j with P = p/rho^2 (squares), or (p_i + p_j)/(rho_i rho_j) = Q_i Q_j
   // (p_i + p_j) with Q = 1/rho (product): per-particle factors, no division per pair.
   void begin(const StepContext& ctx) override {
-    const ParticleSet& ps = ctx.ps;
-    const std::size_t n = ps.size();
-    factor_.resize(n);
-    const double* p = ps.p.data();
-    const double* rho = ps.rho.data();
-    double* f = factor_.data();
-    if (squares_) {
+    begin_size(ctx);
+    const std::size_t n = ctx.ps.size(), chunk = 4096;
 #pragma omp parallel for schedule(static)
-      for (std::size_t i = 0; i < n; ++i) f[i] = p[i] / (rho[i] * rho[i]);
-    } else {
-#pragma omp parallel for schedule(static)
-      for (std::size_t i = 0; i < n; ++i) f[i] = 1.0 / rho[i];
-    }
+    for (std::size_t lo = 0; lo < n; lo += chunk) begin_range(ctx, lo, std::min(n, lo + chunk));
+  }
+  bool splits_begin() const override { return true; }
+  void begin_size(const StepContext& ctx) override { factor_.resize(ctx.ps.size()); }
+  void begin_range(const StepContext& ctx, std::size_t lo, std::size_t hi) override {
+    const double* p = ctx.ps.p.data();
+    const double* rho = ctx.ps.rho.data();
+    double* __restrict f = factor_.data();
+    if (squares_)
+      for (std::size_t i = lo; i < hi; ++i) f[i] = p[i] / (rho[i] * rho[i]);
+    else
+      for (std::size_t i = lo; i < hi; ++i) f[i] = 1.0 / rho[i];
   }
 
   // The plain form's sums are m_j F_ij grad W and m_j F_ij dv . grad W with F_ij symmetric:

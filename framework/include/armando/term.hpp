@@ -39,6 +39,17 @@ class Term {
 
   // Once per evaluation, before any particle is visited (size scratch arrays to ps.size()).
   virtual void begin(const StepContext& ctx) { (void)ctx; }
+  // begin() in two parts, for a pair pass that runs in one parallel region (the once pass):
+  // begin_size() once, on one thread (size the arrays to ps.size()), then begin_range() on
+  // disjoint ranges [lo, hi) that together cover [0, ps.size()), from several threads at
+  // once, each range's values depending on its own particles only (no allocation, no throw).
+  // A term that splits its begin() so returns true from splits_begin(); begin() must then
+  // equal begin_size() followed by begin_range(0, ps.size()).
+  virtual bool splits_begin() const { return false; }
+  virtual void begin_size(const StepContext& ctx) { (void)ctx; }
+  virtual void begin_range(const StepContext& ctx, std::size_t lo, std::size_t hi) {
+    (void)ctx, (void)lo, (void)hi;
+  }
 
   // Optional first pass over every particle (ghosts included), e.g. a strain-rate tensor or
   // velocity divergence that accumulate() then needs for both i and j. Writes slot i only.
