@@ -86,6 +86,11 @@ terms: [{type: pressure}]
 }
 
 TEST(SetupGuard, MemoryLimitOfTheProcessIsRespected) {
+#if defined(__SANITIZE_ADDRESS__)
+  // AddressSanitizer reserves terabytes of shadow address space at start, which any
+  // ulimit -v forbids: the binary aborts before main.
+  GTEST_SKIP() << "an ASan build cannot start under ulimit -v";
+#endif
   const fs::path d = fresh_scratch("armando_setup_guard", "rlimit");
   // 1e6 particles need about 700 MiB; under a 400 MiB address-space limit: refused.
   const std::string text = gas2d("  - {shape: box, min: [0, 0], max: [1, 1], dx: 0.001, e: 2.5}\n");
