@@ -531,7 +531,7 @@ cases:
       total energy +0.03 %: no tensile instability and no dissipation. The period is the
       layout's mass (11 rows of dx weigh as H + dx, +4.9 %) against the hourglass
       control's stiffening (alpha 0: the first quarter period -0.4 %, alpha 10 -3.6 %); at
-      20 across the first quarter period is +0.29 % (validation/plate/README.md,
+      20 across -0.16 % over 1.5 periods, peaks 1.000 (validation/plate/README.md,
       "Total-Lagrangian"). Stability: 5 full periods, last/first peak within 0.3-1.1.
     quick: false                    # 560,000 steps: the full suite only
 
