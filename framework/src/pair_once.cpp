@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <limits>
 #include <stdexcept>
 #include <type_traits>
 
@@ -51,6 +52,7 @@ struct alignas(64) PairOncePass::Local {
   NeighbourBlock block;
   std::vector<double> q, u, s, f;  // per pair: force, heat, drift and diffusion factors
   std::vector<std::vector<double>> peak;
+  PairOnceCounts counts;  // of the current traversal
 };
 
 PairOncePass::PairOncePass() = default;
@@ -178,6 +180,37 @@ void add_block(std::size_t i, const NeighbourBlock& block, const StepContext& ct
   }
 }
 
+// Particle i's half block into the counts (PairOnceCounts; a halo slot is >= halo_begin),
+// and a halo particle's pairs with other halo particles taken out of it, in place, the
+// others kept in order: their shares would all be dropped, and a pair's values do not
+// depend on the rest of its block, so the own particles' sums are unchanged.
+void count_and_skip(std::size_t i, std::size_t halo_begin, NeighbourBlock& b, PairOnceCounts& c) {
+  const auto n = static_cast<long>(b.n);
+  if (halo_begin == std::numeric_limits<std::size_t>::max()) {
+    c.evaluated += n;
+    return;
+  }
+  if (i < halo_begin) {
+    long with_halo = 0;
+    for (std::size_t k = 0; k < b.n; ++k) with_halo += b.j[k] >= halo_begin ? 1 : 0;
+    c.evaluated += n;
+    c.across += with_halo;
+    return;
+  }
+  std::size_t kept = 0;
+  for (std::size_t k = 0; k < b.n; ++k) {
+    if (b.j[k] >= halo_begin) continue;
+    if (kept != k)
+      for (auto* a : {&b.dx, &b.dy, &b.dz, &b.dvx, &b.dvy, &b.dvz, &b.r, &b.w, &b.gx, &b.gy, &b.gz})
+        (*a)[kept] = (*a)[k];
+    b.j[kept++] = b.j[k];
+  }
+  b.n = kept;
+  c.evaluated += static_cast<long>(kept);
+  c.across += static_cast<long>(kept);
+  c.halo += n - static_cast<long>(kept);
+}
+
 }  // namespace
 
 double* PairOncePass::sums(std::size_t n_all) {
@@ -202,6 +235,9 @@ void PairOncePass::traverse(NeighbourSearch& nnps, const StepContext& ctx, Zero&
   const std::size_t n_all = ps.size();
   local_.resize(static_cast<std::size_t>(omp_get_max_threads()));
   const std::size_t ncolours = sched->colours.size() - 1;
+  const std::size_t halo_begin =
+      halo_begin_ < n_all ? halo_begin_ : std::numeric_limits<std::size_t>::max();
+  for (Local& l : local_) l.counts = {};
   ParallelErrors errors;
 #pragma omp parallel
   {
@@ -217,13 +253,19 @@ void PairOncePass::traverse(NeighbourSearch& nnps, const StepContext& ctx, Zero&
           const std::size_t i = sched->order[at];
           errors.capture(i, [&] {
             nnps.half_neighbours(ps, ctx.kernel, i, mine.query, mine.block);
-            add(i, mine.block, mine);
+            count_and_skip(i, halo_begin, mine.block, mine.counts);
+            if (mine.block.n > 0 || i < halo_begin) add(i, mine.block, mine);
           });
         }
     }
     finish();
   }
   rethrow_naming_particle(errors);
+  for (const Local& l : local_) {  // whole numbers: the same total in any order
+    counts_.evaluated += l.counts.evaluated;
+    counts_.across += l.counts.across;
+    counts_.halo += l.counts.halo;
+  }
 }
 
 PairOnceStats PairOncePass::run(NeighbourSearch& nnps, const StepContext& ctx,

@@ -43,6 +43,17 @@ std::string pair_once_refusal(const std::vector<std::shared_ptr<Term>>& terms,
 // pair across a cut on both ranks (docs/mpi.md). `speaks`: this rank logs.
 bool choose_pairs_once(const Params& nnps_params, const std::string& refusal, bool speaks);
 
+// The pair evaluations of the once passes (force and summation) since construction, each
+// half block entry once. Under mpirun (halo slots from set_halo_begin()): `across`, those of
+// an own particle (real or ghost) with a halo particle, whose halo share is dropped and whose
+// owner evaluates the pair too (a pair across a cut is evaluated on both of its ranks); and
+// `halo`, the pairs of two halo particles that the search found and the pass skipped (their
+// shares would all be dropped; their kernel values are computed, their terms not). Without
+// a halo both 0.
+struct PairOnceCounts {
+  long evaluated = 0, across = 0, halo = 0;
+};
+
 struct PairOnceStats {
   double pairs = 0;  // neighbour pairs of the real particles, counted from both sides
   std::size_t fewest = 0, most = 0;
@@ -66,6 +77,9 @@ class PairOncePass {
   // when the scheme has no pair form (summation_weights().count == 0).
   bool summation(NeighbourSearch& nnps, const StepContext& ctx, const DensityScheme& density,
                  std::vector<double>& rho);
+  // The first halo slot of the particle set the next passes see (its size without a halo).
+  void set_halo_begin(std::size_t halo_begin) { halo_begin_ = halo_begin; }
+  const PairOnceCounts& counts() const { return counts_; }
 
  private:
   struct Local;
@@ -79,6 +93,8 @@ class PairOncePass {
   std::vector<double> volume_;
   std::vector<std::vector<double>> peaks_;
   std::vector<Local> local_;  // per thread
+  std::size_t halo_begin_ = static_cast<std::size_t>(-1);
+  PairOnceCounts counts_;
 };
 
 }  // namespace armando

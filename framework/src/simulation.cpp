@@ -359,6 +359,7 @@ void Simulation::evaluate(double t, double dt) {
   }
   nnps_->prepare(ps_);
   phases_.neighbours += seconds_since(t0);
+  if (pair_once_) pair_once_->set_halo_begin(domain_->halo_begin(ps_));
 
   const std::size_t n_all = ps_.size();
   const std::size_t n_real = ps_.n_real;
@@ -1093,6 +1094,13 @@ RunSummary Simulation::run() {
       s.rank_setup_built.push_back(static_cast<long>(all[r + 2]));
     }
   }
+  if (pair_once_) {
+    const PairOnceCounts& c = pair_once_->counts();
+    s.pairs_once = true;
+    s.once_evaluated = parallel::sum_all(c.evaluated);
+    s.once_across = parallel::sum_all(c.across);
+    s.once_halo = parallel::sum_all(c.halo);
+  }
   if (g_stop)
     throw RunError("stopped by signal at step " + std::to_string(step_) +
                    (final_checkpoint.empty()
@@ -1131,6 +1139,9 @@ std::string RunSummary::to_json() const {
   for (std::size_t r = 0; r < rank_setup_built.size(); ++r)
     o << (r ? ", " : "") << rank_setup_built[r];
   o << "]},\n";
+  if (pairs_once)
+    o << "  \"pairs_once\": {\"evaluated\": " << once_evaluated
+      << ", \"across_cut\": " << once_across << ", \"halo_skipped\": " << once_halo << "},\n";
   if (failed_particles >= 0) o << "  \"failed_particles\": " << failed_particles << ",\n";
   o << "  \"phases\": {\"neighbours\": " << phases.neighbours << ", \"density\": " << phases.density
     << ", \"eos\": " << phases.eos << ", \"forces\": " << phases.forces

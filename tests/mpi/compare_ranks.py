@@ -9,7 +9,10 @@ Tolerance 0 means bit for bit. Every run takes the gather pass (nnps.pairs=gathe
 --pairs once each pair once (--pairs default: the case's choice, once where every term has
 a pair form); then the serial run is also made with the gather pass and must differ from
 the once run (the two sum in different orders), so that an equality of the distributed
-runs with the serial once run shows they took each pair once too. With more than one rank the run must have migrated particles
+runs with the serial once run shows they took each pair once too; and the summary's pair
+counts (pairs_once) must add up: every rank's evaluations less half of those across a cut
+are the serial run's, with more than one rank some across a cut and some halo-halo pairs
+skipped. With more than one rank the run must have migrated particles
 across subdomains and re-balanced at least once (run summary, --summary-json). No rank of a
 fresh setup on N ranks may build more than its part of each of the R particle regions
 (summary's parallel.setup_built: at most N_particles / N + R, a region's part being
@@ -101,6 +104,33 @@ def compare(ref, got, tolerance):
     return diffs, worst
 
 
+def once_count_failures(n, serial, summary):
+    """Each pair once (summary's pairs_once): a pair across a cut is evaluated on both of its
+    ranks (across_cut counts it on each), a pair of two halo particles is skipped
+    (halo_skipped), every other pair is evaluated on one rank; so the evaluations of all ranks
+    less half the cut pairs are the serial run's (the same steps: the runs are bit for bit)."""
+    if "pairs_once" not in serial:
+        return []
+    s, p = serial["pairs_once"], summary.get("pairs_once")
+    if p is None:
+        return ["np %d: the serial run took each pair once, this one has no pairs_once" % n]
+    out = []
+    if s["across_cut"] or s["halo_skipped"]:
+        out.append("serial run: across_cut %d, halo_skipped %d, not 0"
+                   % (s["across_cut"], s["halo_skipped"]))
+    if p["across_cut"] % 2 or p["evaluated"] - p["across_cut"] // 2 != s["evaluated"]:
+        out.append("np %d: %d pair evaluations, %d across a cut: not the serial %d + half of them"
+                   % (n, p["evaluated"], p["across_cut"], s["evaluated"]))
+    if n > 1 and (p["across_cut"] == 0 or p["halo_skipped"] == 0):
+        out.append("np %d: across_cut %d, halo_skipped %d: no pair across a cut or none skipped"
+                   % (n, p["across_cut"], p["halo_skipped"]))
+    print("np %d: each pair once: %d evaluations (serial %d, +%.1f %%), %d across a cut, %d "
+          "halo-halo pairs skipped" % (n, p["evaluated"], s["evaluated"],
+                                       100.0 * (p["evaluated"] - s["evaluated"]) / s["evaluated"],
+                                       p["across_cut"], p["halo_skipped"]))
+    return out
+
+
 def setup_share_failures(n, summary, regions, slack):
     """A fresh setup on n ranks: each rank builds its part of every region, never the whole
     set; after the first cut it holds about its share: the cut by count falls between
@@ -187,6 +217,7 @@ def main():
             failures.append("np %d: the domain was never re-balanced" % n)
         diffs, worst = compare(ref, load(final_checkpoint(d)), a.tolerance)
         failures += ["np %d: %s" % (n, x) for x in diffs]
+        failures += once_count_failures(n, json.load(open(os.path.join(a.out, "serial.json"))), s)
         if n > 1 and a.whole_setup:
             built = par.get("setup_built", [])
             if built != [s["particles"]] * n:

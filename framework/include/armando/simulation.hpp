@@ -65,6 +65,12 @@ struct RunSummary {
   std::vector<long> rank_setup_built;
   // At the end, by rank: owned particles, and their cost (neighbours + 1 in the last force
   // pass, summed; 0 in a run without mpirun).
+  // Each pair once (pairs_once: the run took it), over the run and all ranks: the pair
+  // evaluations of its passes (force and summation, each half block entry once), those of
+  // these with one halo particle (across a cut: the pair's other rank evaluates it too), and
+  // the pairs of two halo particles found and skipped. PairOnceCounts (pair_once.hpp).
+  bool pairs_once = false;
+  long once_evaluated = 0, once_across = 0, once_halo = 0;
   std::vector<long> rank_particles;
   std::vector<double> rank_cost;
   PhaseTimes phases;
