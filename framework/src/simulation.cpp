@@ -135,6 +135,11 @@ Simulation::Simulation(const Case& c, Registry& reg, const RunOptions& opt) : ca
       c.dim);
   if (domain_->distributed())
     for (std::size_t k = 0; k < terms_.size(); ++k) {
+      if (!terms_[k]->runs_on_ranks())
+        throw InputError(c.terms[k].where,
+                         "term '" + c.terms[k].type + "' (" + c.terms[k].path +
+                             ") does not run on several ranks yet (docs/mpi.md, "
+                             "\"Not yet across ranks\"); run this case without mpirun");
       std::vector<PrepassArray> arrays;
       if (terms_[k]->needs_prepass() && !terms_[k]->prepass_results(arrays))
         throw InputError(c.terms[k].where,

@@ -115,6 +115,7 @@ class TotalLagrangianTerm final : public Term {
   bool adds_pressure_force() const override { return true; }  // sigma = -p I + S
   bool needs_material_motion() const override { return true; }
   bool pairwise() const override { return false; }
+  bool runs_on_ranks() const override { return false; }
   bool sets_density() const override { return true; }
 
   void register_fields(ParticleSet& ps) override {

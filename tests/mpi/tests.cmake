@@ -163,6 +163,13 @@ if(ARMANDO_MPI)
                    --output "${CMAKE_BINARY_DIR}/mpi_tests/undeclared_prepass" --overwrite
                    "--set=plugins=[$<TARGET_FILE:undeclared_prepass_plugin>]"
                    --set terms.2.type=undeclared_prepass)
+  # A term that cannot run on ranks (the total-Lagrangian solid's bonds) is refused the same
+  # way, before any particle is made.
+  add_test(NAME mpi_total_lagrangian_refused
+           COMMAND bash -c "out=$(\"$@\" 2>&1); rc=$?; printf '%s\\n' \"$out\"; test $rc -eq 2 && grep -q \"oscillating_plate_tlsph_2d.yaml:[0-9]*:[0-9]*: term 'total_lagrangian' (terms\\[[0-9]\\]) does not run on several ranks\" <<< \"$out\"" _
+                   "${MPIEXEC_EXECUTABLE}" --allow-run-as-root --oversubscribe -np 2
+                   $<TARGET_FILE:armando> run "${CMAKE_SOURCE_DIR}/configs/oscillating_plate_tlsph_2d.yaml"
+                   --steps 1 --output "${CMAKE_BINARY_DIR}/mpi_tests/total_lagrangian" --overwrite)
   # Each pair once (nnps pairs: once, the default where every term has a pair form) under
   # mpirun: a rank takes every pair with one of its particles, a pair across a cut on both
   # ranks, and keeps only its own particles' shares (no reverse halo); the pairs of each
@@ -234,6 +241,7 @@ if(ARMANDO_MPI)
                        mpi_dam_break_slice_ranks mpi_mercury_cylinder_ranks
                        mpi_copper_impact_ranks mpi_ghost_walls_ranks
                        mpi_ghost_walls_summation_ranks mpi_undeclared_prepass_refused
+                       mpi_total_lagrangian_refused
                        mpi_killed_rank_ends_job mpi_other_commands_refuse_ranks
                        mpi_bad_checkpoint_share_stops_all mpi_collective_hdf5_files
                        mpi_rank_failing_alone_ends_job mpi_setup_fluka_ranks

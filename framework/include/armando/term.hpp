@@ -138,6 +138,11 @@ class Term {
   virtual bool drifts_particles() const { return false; }
   virtual bool needs_material_motion() const { return false; }
 
+  // False for a term whose sums need what no halo carries (the total-Lagrangian solid's
+  // bonds, fixed at the start among one rank's particles): a run on several ranks refuses
+  // the case rather than lose the bonds across the cuts.
+  virtual bool runs_on_ranks() const { return true; }
+
   // Limit on dt from this term (force condition etc.); +inf when it sets none.
   virtual double max_dt(const StepContext& ctx, const Rates& rates) const;
 
