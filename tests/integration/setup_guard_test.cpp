@@ -189,11 +189,13 @@ TEST(SetupGuard, CheckRejectsWhatRunRejects) {
 
 TEST(SetupGuard, SecondSignalEndsAStuckStepAtOnce) {
   const fs::path d = fresh_scratch("armando_setup_guard", "signal");
-  // h = 50 dx: ~30,000 neighbours a particle, a step of seconds; the first SIGTERM asks for
-  // the end of the step, the second must not wait for it.
+  // h = 100 dx: 40,000 particles with ~25,000 neighbours each, 1e9 pairs, a step of seconds
+  // even in one pass a pair (at h = 50 dx the step took under 0.3 s once the pass got
+  // faster, and ended before the second signal); the first SIGTERM asks for the end of the
+  // step, the second must not wait for it.
   const fs::path f =
       write_text(d / "case.yaml",
-                 gas2d("  - {shape: box, min: [0, 0], max: [1, 1], dx: 0.01, e: 2.5, h: 0.5}\n",
+                 gas2d("  - {shape: box, min: [0, 0], max: [1, 1], dx: 0.005, e: 2.5, h: 0.5}\n",
                        "{dt: 1e-6, steps: 100000}"));
   const fs::path out = d / "out";
   const std::string script =
